@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.21)
+project(beamlqr VERSION 0.1.0 DESCRIPTION "LQR decentralization of clamped-clamped beams"
+        LANGUAGES CXX)
+
+option(BEAMLQR_BUILD_APPS "Build the beamlqr command line" ON)
+option(BEAMLQR_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(BEAMLQR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
+option(BEAMLQR_SANITIZE "Instrument every target with AddressSanitizer and UBSan" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(BeamlqrDependencies)
+include(BeamlqrWarnings)
+
+if(BEAMLQR_SANITIZE)
+  # Directory-scoped, so it reaches our targets only, never the toolchain-wide flags.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+add_subdirectory(lib)
+if(BEAMLQR_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(BEAMLQR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BEAMLQR_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

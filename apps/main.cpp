@@ -1,0 +1,36 @@
+// beamlqr: the command line of the library (README, "Command line").
+// Exit status: 0 success, 2 bad input or unwritable output, 1 numerical failure;
+// every error is one line on stderr and leaves no partial output behind.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <stdexcept>
+
+#include "beamlqr/core/error.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "beamlqr: LQR decentralization of a clamped-clamped Euler-Bernoulli beam.\n"
+      "Each subcommand documents itself with --help; defaults are the seed paper's values."};
+  app.require_subcommand(1, 1);
+  app.set_version_flag("--version", std::string(BEAMLQR_VERSION));
+  beamlqr::cli::add_roots_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "beamlqr: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "beamlqr: error: " << e.what() << "\n";
+    return 2;
+  } catch (const beamlqr::OutputError& e) {
+    std::cerr << "beamlqr: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "beamlqr: numerical failure: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,25 @@
+# Every dependency is a Debian package (scripts/install-deps installs them all).
+# A missing one stops the configuration with the name of the package to install.
+macro(beamlqr_require package debian_package)
+  find_package(${package} ${ARGN} QUIET)
+  if(NOT ${package}_FOUND)
+    message(FATAL_ERROR "beamlqr needs ${package}: install the Debian package "
+                        "'${debian_package}' (or run scripts/install-deps)")
+  endif()
+endmacro()
+
+beamlqr_require(Eigen3 libeigen3-dev 3.4 NO_MODULE)
+beamlqr_require(Boost libboost-dev 1.74)
+beamlqr_require(GSL libgsl-dev)
+beamlqr_require(LAPACK liblapack-dev)
+if(BEAMLQR_BUILD_APPS)
+  beamlqr_require(CLI11 libcli11-dev CONFIG)
+  beamlqr_require(nlohmann_json nlohmann-json3-dev 3.10 CONFIG)
+endif()
+if(BEAMLQR_BUILD_TESTS)
+  beamlqr_require(Catch2 catch2 2.13 CONFIG)
+  include(Catch)
+endif()
+if(BEAMLQR_BUILD_BENCHMARKS)
+  beamlqr_require(benchmark libbenchmark-dev CONFIG)
+endif()

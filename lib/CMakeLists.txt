@@ -1,0 +1,54 @@
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# One static library per module, so that the dependency rule of the README is
+# enforced by the linker: a module can only use what its DEPENDS list names.
+set(BEAMLQR_MODULE_TARGETS "")
+function(beamlqr_add_module name)
+  cmake_parse_arguments(MOD "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  set(target beamlqr_${name})
+  add_library(${target} STATIC ${MOD_SOURCES})
+  add_library(beamlqr::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  foreach(dep IN LISTS MOD_DEPENDS)
+    target_link_libraries(${target} PUBLIC beamlqr_${dep})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${MOD_PUBLIC_LIBS}
+                        PRIVATE ${MOD_PRIVATE_LIBS} $<BUILD_INTERFACE:beamlqr_warnings>)
+  set(BEAMLQR_MODULE_TARGETS ${BEAMLQR_MODULE_TARGETS} ${target} PARENT_SCOPE)
+endfunction()
+
+beamlqr_add_module(core
+  SOURCES src/core/error.cpp
+  PUBLIC_LIBS Eigen3::Eigen)
+
+beamlqr_add_module(io
+  SOURCES src/io/number_format.cpp src/io/csv_table.cpp src/io/atomic_output_directory.cpp
+  DEPENDS core)
+
+beamlqr_add_module(analytic
+  SOURCES src/analytic/spectrum.cpp src/analytic/modes.cpp
+  DEPENDS core
+  PRIVATE_LIBS Boost::headers)
+
+# The umbrella target research code links: beamlqr::beamlqr.
+add_library(beamlqr INTERFACE)
+add_library(beamlqr::beamlqr ALIAS beamlqr)
+target_link_libraries(beamlqr INTERFACE ${BEAMLQR_MODULE_TARGETS})
+
+install(TARGETS ${BEAMLQR_MODULE_TARGETS} beamlqr EXPORT beamlqrTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(BEAMLQR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/beamlqr)
+install(EXPORT beamlqrTargets NAMESPACE beamlqr:: DESTINATION ${BEAMLQR_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/beamlqrConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfig.cmake INSTALL_DESTINATION ${BEAMLQR_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfigVersion.cmake
+        DESTINATION ${BEAMLQR_CMAKE_DIR})

@@ -1,0 +1,42 @@
+# Catch2 v2 (Debian's single header); one executable per module, tests found by
+# catch_discover_tests. The main() is compiled once.
+add_library(beamlqr_catch_main STATIC catch_main.cpp)
+target_link_libraries(beamlqr_catch_main PUBLIC Catch2::Catch2)
+
+function(beamlqr_add_test_executable name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE beamlqr_catch_main ${T_LIBS} beamlqr_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+endfunction()
+
+beamlqr_add_test_executable(analytic_tests
+  SOURCES analytic/spectrum_test.cpp analytic/modes_test.cpp
+  LIBS beamlqr::analytic Boost::headers)
+
+beamlqr_add_test_executable(io_tests
+  SOURCES io/number_format_test.cpp io/csv_table_test.cpp io/atomic_output_directory_test.cpp
+  LIBS beamlqr::io)
+
+if(BEAMLQR_BUILD_APPS)
+  beamlqr_add_test_executable(cli_tests
+    SOURCES cli/roots_cli_test.cpp
+    LIBS beamlqr::io)
+  target_compile_definitions(cli_tests PRIVATE
+    BEAMLQR_CLI_PATH="$<TARGET_FILE:beamlqr_cli>")
+  add_dependencies(cli_tests beamlqr_cli)
+endif()
+
+# Builds a small project against the *installed* package (find_package(beamlqr)) and runs
+# it. Sanitized builds skip it: their static libraries need the sanitizer runtime at link.
+if(NOT BEAMLQR_SANITIZE)
+  add_test(NAME consumer_find_package
+    COMMAND ${CMAKE_COMMAND}
+      -DBEAMLQR_BUILD_DIR=${PROJECT_BINARY_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+      -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()

@@ -1,0 +1,98 @@
+// Roots of cos k cosh k = 1 (seed paper eq. 8).
+//
+// Reference values: k_1..k_5, k_100 and k_1000 as restated in the project's foundation
+// issue (20 significant digits, the standard tabulated values); k_1..k_20 are also
+// recomputed here in 50-digit arithmetic (Boost.Multiprecision cpp_bin_float_50) from the
+// textbook form cos k cosh k - 1, where 50 digits leave >= 23 after the e^k cancellation.
+#include <boost/math/constants/constants.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "beamlqr/analytic/spectrum.hpp"
+
+namespace {
+using beamlqr::analytic::clamped_clamped_root;
+using beamlqr::analytic::clamped_clamped_roots;
+using beamlqr::analytic::clamped_clamped_sigma;
+using Quad50 = boost::multiprecision::cpp_bin_float_50;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// A correctly rounded root is within half an ulp of the true one; allow 2 ulp for the
+// rounding of the asymptote (n + 1/2) pi and of the final sum.
+constexpr double kRootRelTol = 2 * kEps;
+
+Quad50 reference_root(int n) {
+  const Quad50 pi = boost::math::constants::pi<Quad50>();
+  const Quad50 centre = (n + Quad50(0.5)) * pi;
+  const auto f = [](const Quad50& k) { return cos(k) * cosh(k) - 1; };
+  std::uintmax_t iterations = 200;
+  const auto bracket = boost::math::tools::toms748_solve(
+      f, centre - pi / 4, centre + pi / 4, boost::math::tools::eps_tolerance<Quad50>(), iterations);
+  return (bracket.first + bracket.second) / 2;
+}
+}  // namespace
+
+TEST_CASE("roots match the published reference values", "[analytic][spectrum]") {
+  const double published[] = {4.730040744862704026, 7.853204624095837556, 10.99560783800167091,
+                              14.13716549125746418, 17.27875965739948144};
+  for (int n = 1; n <= 5; ++n) {
+    CAPTURE(n);
+    CHECK(clamped_clamped_root(n) == Approx(published[n - 1]).epsilon(kRootRelTol));
+  }
+  CHECK(clamped_clamped_root(100) == Approx(315.7300616857742205).epsilon(kRootRelTol));
+  CHECK(clamped_clamped_root(1000) == Approx(3143.163449916588135).epsilon(kRootRelTol));
+}
+
+TEST_CASE("roots match a 50-digit recomputation for n = 1..20", "[analytic][spectrum]") {
+  for (int n = 1; n <= 20; ++n) {
+    CAPTURE(n);
+    const double reference = static_cast<double>(reference_root(n));
+    CHECK(clamped_clamped_root(n) == Approx(reference).epsilon(kRootRelTol));
+  }
+}
+
+TEST_CASE("roots up to n = 10^6 are ordered and hug the asymptote", "[analytic][spectrum]") {
+  constexpr double pi = boost::math::constants::pi<double>();
+  double previous = 0.0;
+  for (int n : {1, 2, 3, 10, 50, 1000, 10000, 100000, 1000000}) {
+    CAPTURE(n);
+    const double k = clamped_clamped_root(n);
+    CHECK(k > previous);
+    previous = k;
+    // |k_n - (n + 1/2) pi| ~ 2 e^{-k}, below one ulp of k from n ~ 12 on.
+    const double asymptote = (n + 0.5) * pi;
+    CHECK(std::abs(k - asymptote) <= 2.05 * std::exp(-asymptote) + 2 * kEps * asymptote);
+  }
+}
+
+TEST_CASE("clamped_clamped_roots returns the roots in order", "[analytic][spectrum]") {
+  const std::vector<double> roots = clamped_clamped_roots(30);
+  REQUIRE(roots.size() == 30);
+  for (std::size_t i = 0; i < roots.size(); ++i)
+    CHECK(roots[i] == clamped_clamped_root(static_cast<int>(i) + 1));
+}
+
+TEST_CASE("sigma agrees with its textbook form where that form does not cancel",
+          "[analytic][spectrum]") {
+  for (int n = 1; n <= 6; ++n) {
+    const double k = clamped_clamped_root(n);
+    const double textbook = (std::cosh(k) - std::cos(k)) / (std::sinh(k) - std::sin(k));
+    // The textbook ratio carries relative error ~ 4 eps from its four roundings.
+    CHECK(clamped_clamped_sigma(k) == Approx(textbook).epsilon(8 * kEps));
+  }
+  // At a root, sigma = (cos k - cosh k)/(sin k - sinh k) tends to 1 with e^{-k}.
+  CHECK(std::abs(clamped_clamped_sigma(clamped_clamped_root(1000)) - 1.0) <= kEps);
+}
+
+TEST_CASE("bad spectrum arguments are rejected with a message", "[analytic][spectrum]") {
+  CHECK_THROWS_AS(clamped_clamped_root(0), std::invalid_argument);
+  CHECK_THROWS_WITH(clamped_clamped_root(-3), Catch::Contains("n must be >= 1"));
+  CHECK_THROWS_AS(clamped_clamped_roots(0), std::invalid_argument);
+  CHECK_THROWS_AS(clamped_clamped_sigma(0.5), std::invalid_argument);
+  CHECK_THROWS_AS(clamped_clamped_sigma(std::numeric_limits<double>::quiet_NaN()),
+                  std::invalid_argument);
+}

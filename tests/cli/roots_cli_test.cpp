@@ -1,0 +1,57 @@
+// `beamlqr roots`: the real binary, its outputs, exit codes and error lines.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli/run_command.hpp"
+
+namespace fs = std::filesystem;
+using beamlqr::test::fresh_temp_dir;
+using beamlqr::test::line_count;
+using beamlqr::test::run_beamlqr;
+using beamlqr::test::slurp;
+
+TEST_CASE("beamlqr roots prints and writes the roots", "[cli]") {
+  const fs::path dir = fresh_temp_dir("roots");
+  const auto result = run_beamlqr("roots --count 5 --out '" + dir.string() + "'");
+  REQUIRE(result.status == 0);
+  CHECK(result.err.empty());
+  CHECK(result.out.find("4.730040744862704") != std::string::npos);
+  const std::string csv = slurp(dir / "roots.csv");
+  CHECK(csv.rfind("n,k_n,sigma_n,omega_n\n", 0) == 0);
+  CHECK(line_count(csv) == 6);
+  const std::string summary = slurp(dir / "summary.json");
+  CHECK(summary.find("\"roots\"") != std::string::npos);
+  CHECK(summary.find("17.27875965739948") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("beamlqr roots rejects bad input with one line and status 2", "[cli]") {
+  const fs::path dir = fresh_temp_dir("roots-bad");
+  for (const std::string args : {"roots --count 0", "roots --count abc", "roots --count -4",
+                                 "roots --count 3 --bogus", "roots", "nonsense"}) {
+    CAPTURE(args);
+    const auto result = run_beamlqr(args + " --out '" + dir.string() + "'");
+    CHECK(result.status == 2);
+    CHECK(line_count(result.err) == 1);
+    CHECK_FALSE(fs::exists(dir));
+  }
+}
+
+TEST_CASE("beamlqr roots reports an unwritable --out and leaves no files", "[cli]") {
+  const fs::path dir = fresh_temp_dir("roots-unwritable");
+  fs::create_directories(dir);
+  std::ofstream(dir / "file") << "x";
+  const auto result = run_beamlqr("roots --count 3 --out '" + (dir / "file" / "sub").string() + "'");
+  CHECK(result.status == 2);
+  CHECK(line_count(result.err) == 1);
+  CHECK(result.err.find("cannot create output directory") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("beamlqr roots --help documents the subcommand", "[cli]") {
+  const auto result = run_beamlqr("roots --help");
+  CHECK(result.status == 0);
+  CHECK(result.out.find("--count") != std::string::npos);
+}

@@ -1,0 +1,59 @@
+#pragma once
+// Runs the real beamlqr binary (path compiled in as BEAMLQR_CLI_PATH) and captures its
+// exit status, standard output and standard error.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace beamlqr::test {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+/// A fresh, empty folder under the system temp directory, unique to this process.
+inline std::filesystem::path fresh_temp_dir(const std::string& tag) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("beamlqr-cli-" + tag + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+/// Runs `beamlqr <arguments>` (arguments are passed through the shell as written).
+inline CommandResult run_beamlqr(const std::string& arguments) {
+  const std::filesystem::path capture = fresh_temp_dir("capture");
+  std::filesystem::create_directories(capture);
+  const std::string command = std::string("'") + BEAMLQR_CLI_PATH + "' " + arguments + " >'" +
+                              (capture / "out").string() + "' 2>'" +
+                              (capture / "err").string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  CommandResult result;
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.out = slurp(capture / "out");
+  result.err = slurp(capture / "err");
+  std::filesystem::remove_all(capture);
+  return result;
+}
+
+/// Number of lines of `text` (a trailing newline does not open a new line).
+inline int line_count(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines + (!text.empty() && text.back() != '\n');
+}
+
+}  // namespace beamlqr::test

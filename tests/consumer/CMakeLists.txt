@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(beamlqr_consumer LANGUAGES CXX)
+find_package(beamlqr CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE beamlqr::beamlqr)
