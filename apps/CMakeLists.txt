@@ -2,7 +2,10 @@
 add_executable(beamlqr_cli
   main.cpp
   cli_support.cpp
-  roots_command.cpp)
+  roots_command.cpp
+  kernel_command.cpp
+  fem_command.cpp
+  lqr_command.cpp)
 set_target_properties(beamlqr_cli PROPERTIES OUTPUT_NAME beamlqr)
 target_link_libraries(beamlqr_cli PRIVATE beamlqr::beamlqr CLI11::CLI11
                       nlohmann_json::nlohmann_json beamlqr_warnings)

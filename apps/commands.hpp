@@ -9,4 +9,16 @@ namespace beamlqr::cli {
 /// `beamlqr roots --count N [--out DIR]`: roots of cos k cosh k = 1 (paper eq. 8).
 void add_roots_command(CLI::App& app);
 
+/// `beamlqr kernel [--ntr L] [--x0 L] [--grid N] [--cost state|energy] --out DIR`: feedback
+/// kernels of the normalised beam and their localization (paper eq. 30, Figure 2).
+void add_kernel_command(CLI::App& app);
+
+/// `beamlqr fem [--elements 50] [--bc clamped-clamped] [--modes all] --out DIR`: the finite
+/// element beam cross-validated against the analytic spectra and modes (paper eqs. 33-35).
+void add_fem_command(CLI::App& app);
+
+/// `beamlqr lqr --scenario distributed|point [--elements 50] [--method schur] --out DIR`:
+/// optimal LQR of the FEM beam (paper Section 3.4): J = x0^T P x0 and the CARE diagnostics.
+void add_lqr_command(CLI::App& app);
+
 }  // namespace beamlqr::cli

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", std::string(BEAMLQR_VERSION));
   beamlqr::cli::add_roots_command(app);
+  beamlqr::cli::add_kernel_command(app);
+  beamlqr::cli::add_fem_command(app);
+  beamlqr::cli::add_lqr_command(app);
 
   try {
     app.parse(argc, argv);

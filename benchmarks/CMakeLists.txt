@@ -6,3 +6,20 @@ function(beamlqr_add_benchmark name)
 endfunction()
 
 beamlqr_add_benchmark(bench_spectrum SOURCES spectrum_benchmark.cpp LIBS beamlqr::analytic)
+
+# CARE solvers vs SLICOT (Debian libslicot-dev, optional: without it the SLICOT rows are
+# left out) on the finite element beam.
+beamlqr_add_benchmark(bench_care SOURCES care_benchmark.cpp
+  LIBS beamlqr::control beamlqr::studies)
+find_library(BEAMLQR_SLICOT_LIBRARY NAMES slicot)
+if(BEAMLQR_SLICOT_LIBRARY)
+  target_link_libraries(bench_care PRIVATE ${BEAMLQR_SLICOT_LIBRARY} LAPACK::LAPACK)
+  target_compile_definitions(bench_care PRIVATE BEAMLQR_HAVE_SLICOT)
+endif()
+
+# Eigen's own dense kernels vs Eigen handing them to OpenBLAS/LAPACKE.
+beamlqr_add_benchmark(bench_eigen_kernels SOURCES eigen_blas_benchmark.cpp)
+beamlqr_add_benchmark(bench_eigen_kernels_blas SOURCES eigen_blas_benchmark.cpp)
+target_compile_definitions(bench_eigen_kernels_blas PRIVATE EIGEN_USE_BLAS EIGEN_USE_LAPACKE)
+target_link_libraries(bench_eigen_kernels_blas PRIVATE LAPACK::LAPACK lapacke Eigen3::Eigen)
+target_link_libraries(bench_eigen_kernels PRIVATE Eigen3::Eigen)

@@ -31,9 +31,42 @@ beamlqr_add_module(io
   DEPENDS core)
 
 beamlqr_add_module(analytic
-  SOURCES src/analytic/spectrum.cpp src/analytic/modes.cpp
+  SOURCES src/analytic/asymptotic_offset_root.cpp src/analytic/spectrum.cpp src/analytic/modes.cpp
+          src/analytic/beam_spectra.cpp
+          src/analytic/modal_riccati_gains.cpp src/analytic/green_function.cpp
+          src/analytic/feedback_kernel.cpp
   DEPENDS core
   PRIVATE_LIBS Boost::headers)
+
+beamlqr_add_module(analysis
+  SOURCES src/analysis/kernel_profile_metrics.cpp src/analysis/gain_locality.cpp
+  DEPENDS core)
+
+beamlqr_add_module(fem
+  SOURCES src/fem/beam_parameters.cpp src/fem/boundary_condition.cpp src/fem/hermite_element.cpp
+          src/fem/assembly.cpp src/fem/beam_model.cpp src/fem/modal_model.cpp src/fem/loads.cpp
+          src/fem/modal_state_space.cpp src/fem/convergence.cpp
+  DEPENDS core)
+
+beamlqr_add_module(control
+  SOURCES src/control/state_space.cpp src/control/real_schur.cpp src/control/lyapunov.cpp
+          src/control/hamiltonian_balancing.cpp src/control/lapack_inverse.cpp
+          src/control/care.cpp src/control/lqr.cpp
+  DEPENDS core
+  PRIVATE_LIBS LAPACK::LAPACK)
+
+# Problem set-ups and the Section 3.4 control studies shared by the subcommands, tests and
+# benchmarks (composes fem, control, sim and analysis).
+beamlqr_add_module(studies
+  SOURCES src/studies/lqr_scenario.cpp src/studies/beam_study.cpp src/studies/nodal_gains.cpp
+          src/studies/collocated_controller.cpp src/studies/closed_loop_study.cpp
+  DEPENDS core fem control sim analysis)
+
+beamlqr_add_module(sim
+  SOURCES src/sim/linear_propagation.cpp src/sim/control_law.cpp src/sim/ode_integration.cpp
+          src/sim/response_metrics.cpp
+  DEPENDS core
+  PRIVATE_LIBS GSL::gsl)
 
 # The umbrella target research code links: beamlqr::beamlqr.
 add_library(beamlqr INTERFACE)

@@ -13,16 +13,43 @@ endfunction()
 
 beamlqr_add_test_executable(analytic_tests
   SOURCES analytic/spectrum_test.cpp analytic/modes_test.cpp
+          analytic/beam_spectra_test.cpp
+          analytic/modal_riccati_gains_test.cpp analytic/green_function_test.cpp
+          analytic/feedback_kernel_test.cpp
   LIBS beamlqr::analytic Boost::headers)
+
+# The fem tests compose fem with analytic (the cross-validation); fem itself never does.
+beamlqr_add_test_executable(fem_tests
+  SOURCES fem/beam_parameters_test.cpp fem/hermite_element_test.cpp fem/beam_model_test.cpp
+          fem/modal_model_test.cpp fem/loads_test.cpp fem/modal_state_space_test.cpp
+          fem/convergence_test.cpp
+  LIBS beamlqr::fem beamlqr::analytic Boost::headers)
 
 beamlqr_add_test_executable(io_tests
   SOURCES io/number_format_test.cpp io/csv_table_test.cpp io/atomic_output_directory_test.cpp
   LIBS beamlqr::io)
 
+beamlqr_add_test_executable(analysis_tests
+  SOURCES analysis/gain_locality_test.cpp analysis/kernel_profile_metrics_test.cpp
+  LIBS beamlqr::analysis)
+
+# The control tests use the finite element beam (through studies) for realistic problems;
+# control itself never depends on fem.
+beamlqr_add_test_executable(control_tests
+  SOURCES control/care_test.cpp control/care_reference_test.cpp control/lyapunov_test.cpp
+          control/lqr_test.cpp
+  LIBS beamlqr::control beamlqr::studies Boost::headers quadmath)
+
+beamlqr_add_test_executable(sim_tests
+  SOURCES sim/linear_propagation_test.cpp sim/ode_integration_test.cpp
+          sim/response_metrics_test.cpp
+  LIBS beamlqr::sim)
+
 if(BEAMLQR_BUILD_APPS)
   beamlqr_add_test_executable(cli_tests
-    SOURCES cli/roots_cli_test.cpp
-    LIBS beamlqr::io)
+    SOURCES cli/roots_cli_test.cpp cli/kernel_cli_test.cpp cli/fem_cli_test.cpp
+            cli/lqr_cli_test.cpp
+    LIBS beamlqr::io nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE
     BEAMLQR_CLI_PATH="$<TARGET_FILE:beamlqr_cli>")
   add_dependencies(cli_tests beamlqr_cli)

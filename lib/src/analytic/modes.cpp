@@ -1,6 +1,7 @@
 #include "beamlqr/analytic/modes.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "beamlqr/analytic/spectrum.hpp"
@@ -9,9 +10,11 @@
 namespace beamlqr::analytic {
 namespace {
 
+// Hot path: build the message only on failure.
 void require_unit_interval(double x) {
-  require(x >= 0.0 && x <= 1.0,
-          "ClampedClampedMode: x must lie in [0, 1], got " + std::to_string(x));
+  if (!(x >= 0.0 && x <= 1.0))
+    throw std::invalid_argument("ClampedClampedMode: x must lie in [0, 1], got " +
+                                std::to_string(x));
 }
 
 }  // namespace

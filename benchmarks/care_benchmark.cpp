@@ -1,0 +1,229 @@
+// Cost and accuracy of the CARE solvers on the finite element beam as the element count
+// grows: solve_care with each method, SLICOT's SB02OD (generalized Schur on the extended
+// pencil) and SB02MD (Schur on the Hamiltonian, SCAL = 'G') on the same matrices in the same
+// run, and one dense (2n) x (2n) product as the floor of a dense O(n^3) method.
+//
+//   bench_care [--large] [--benchmark_out=care.json --benchmark_out_format=json]
+//
+// Element counts 5, 10, 20, 50, 100, 200 (and 400 with --large), scenarios distributed
+// (Section 3.4.1) and point (Section 3.4.2). Counters: states, relative_residual (the
+// definition of CareResult), iterations, elements; the complexity fit is over states.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "beamlqr/control/care.hpp"
+#include "beamlqr/studies/lqr_scenario.hpp"
+
+#ifdef BEAMLQR_HAVE_SLICOT
+extern "C" {
+using beamlqr_slicot_select = int (*)(const double*, const double*, const double*);
+void sb02od_(const char* dico, const char* jobb, const char* fact, const char* uplo,
+             const char* jobl, const char* sort, const int* n, const int* m, const int* p,
+             const double* a, const int* lda, const double* b, const int* ldb, const double* q,
+             const int* ldq, const double* r, const int* ldr, const double* l, const int* ldl,
+             double* rcond, double* x, const int* ldx, double* alfar, double* alfai, double* beta,
+             double* s, const int* lds, double* t, const int* ldt, double* u, const int* ldu,
+             const double* tol, int* iwork, double* dwork, const int* ldwork, int* bwork, int* info,
+             std::size_t, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t);
+void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
+             const char* sort, const int* n, double* a, const int* lda, double* g, const int* ldg,
+             double* q, const int* ldq, double* rcond, double* wr, double* wi, double* s,
+             const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
+             const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
+             std::size_t, std::size_t);
+}
+#endif
+
+namespace {
+
+using beamlqr::studies::LqrProblem;
+using beamlqr::studies::LqrScenario;
+
+const LqrProblem& problem_for(LqrScenario scenario, int elements) {
+  static std::map<std::pair<int, int>, LqrProblem> cache;
+  const std::pair<int, int> key{static_cast<int>(scenario), elements};
+  auto found = cache.find(key);
+  if (found == cache.end()) {
+    beamlqr::fem::BeamParameters parameters;
+    parameters.elements = elements;
+    found = cache.emplace(key, beamlqr::studies::make_lqr_problem(scenario, parameters)).first;
+  }
+  return found->second;
+}
+
+void set_counters(benchmark::State& state, const LqrProblem& problem, double residual,
+                  double iterations) {
+  const auto states = static_cast<double>(problem.A.rows());
+  state.counters["states"] = states;
+  state.counters["elements"] = static_cast<double>(state.range(0));
+  state.counters["relative_residual"] = residual;
+  state.counters["iterations"] = iterations;
+  state.SetComplexityN(static_cast<int64_t>(problem.A.rows()));
+}
+
+LqrScenario scenario_of(const benchmark::State& state) {
+  return state.range(1) == 0 ? LqrScenario::Distributed : LqrScenario::Point;
+}
+
+void run_solve_care(benchmark::State& state, beamlqr::control::CareMethod method,
+                    bool estimate_condition) {
+  const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
+  beamlqr::control::CareOptions options;
+  options.method = method;
+  options.estimate_condition = estimate_condition;
+  beamlqr::control::CareResult result;
+  for (auto _ : state) {
+    result = beamlqr::control::solve_care(problem.A, problem.B, problem.Q, problem.R, options);
+    benchmark::DoNotOptimize(result.P.data());
+  }
+  set_counters(state, problem, result.relative_residual,
+               result.iterations + result.refinement_steps);
+  state.counters["newton_steps"] = result.refinement_steps;
+  state.counters["condition"] = result.condition_estimate;
+  state.counters["forward_error"] = result.forward_error_estimate;
+}
+
+void BM_CareSignFunction(benchmark::State& state) {
+  run_solve_care(state, beamlqr::control::CareMethod::SignFunction, true);
+}
+void BM_CareSignFunctionNoCondition(benchmark::State& state) {
+  run_solve_care(state, beamlqr::control::CareMethod::SignFunction, false);
+}
+void BM_CareSchur(benchmark::State& state) {
+  run_solve_care(state, beamlqr::control::CareMethod::Schur, true);
+}
+void BM_CareSchurNoCondition(benchmark::State& state) {
+  run_solve_care(state, beamlqr::control::CareMethod::Schur, false);
+}
+
+// The floor: one (2n) x (2n) product, n states.
+void BM_DenseProduct(benchmark::State& state) {
+  const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
+  const Eigen::Index order = 2 * problem.A.rows();
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(order, order);
+  const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(order, order);
+  Eigen::MatrixXd Z(order, order);
+  for (auto _ : state) {
+    Z.noalias() = X * Y;
+    benchmark::DoNotOptimize(Z.data());
+  }
+  set_counters(state, problem, 0.0, 0.0);
+}
+
+#ifdef BEAMLQR_HAVE_SLICOT
+void BM_SlicotSB02OD(benchmark::State& state) {
+  const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
+  const int n = static_cast<int>(problem.A.rows()), m = static_cast<int>(problem.B.cols());
+  const int p = 1, ls = 2 * n + m, l2n = 2 * n;
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, m);
+  Eigen::MatrixXd X(n, n), S(ls, ls), T(ls, ls), U(l2n, l2n);
+  std::vector<double> alfar(l2n), alfai(l2n), beta(l2n);
+  std::vector<int> iwork(std::max({1, m, l2n})), bwork(l2n);
+  const int ldwork = std::max({7 * (2 * n + 1) + 16, 16 * n, 2 * n + m, 3 * m}) * 4;
+  std::vector<double> dwork(ldwork);
+  const double tol = 0.0;
+  double rcond = 0.0;
+  int info = 0;
+  for (auto _ : state) {
+    sb02od_("C", "B", "N", "U", "Z", "S", &n, &m, &p, problem.A.data(), &n, problem.B.data(), &n,
+            problem.Q.data(), &n, problem.R.data(), &m, L.data(), &n, &rcond, X.data(), &n,
+            alfar.data(), alfai.data(), beta.data(), S.data(), &ls, T.data(), &ls, U.data(), &l2n,
+            &tol, iwork.data(), dwork.data(), &ldwork, bwork.data(), &info, 1, 1, 1, 1, 1, 1);
+    benchmark::DoNotOptimize(X.data());
+  }
+  const Eigen::MatrixXd P = (X + X.transpose()) / 2.0;
+  set_counters(state, problem,
+               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
+                                                                    problem.R, P)
+                         : -1.0,
+               0.0);
+  state.counters["info"] = info;
+}
+
+void BM_SlicotSB02MD(benchmark::State& state) {
+  const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
+  const int n = static_cast<int>(problem.A.rows()), l2n = 2 * n;
+  const Eigen::MatrixXd G = problem.B * problem.R.llt().solve(problem.B.transpose());
+  Eigen::MatrixXd A(n, n), Gw(n, n), X(n, n), S(l2n, l2n), U(l2n, l2n);
+  std::vector<double> wr(l2n), wi(l2n);
+  std::vector<int> iwork(l2n), bwork(l2n);
+  const int ldwork = std::max(2, 6 * n) * 8;
+  std::vector<double> dwork(ldwork);
+  double rcond = 0.0;
+  int info = 0;
+  for (auto _ : state) {
+    state.PauseTiming();  // SB02MD overwrites A, G and Q
+    A = problem.A;
+    Gw = G;
+    X = problem.Q;
+    state.ResumeTiming();
+    sb02md_("C", "D", "U", "G", "S", &n, A.data(), &n, Gw.data(), &n, X.data(), &n, &rcond,
+            wr.data(), wi.data(), S.data(), &l2n, U.data(), &l2n, iwork.data(), dwork.data(),
+            &ldwork, bwork.data(), &info, 1, 1, 1, 1, 1);
+    benchmark::DoNotOptimize(X.data());
+  }
+  // SB02MD returns the upper triangle (UPLO = 'U') symmetrized in X.
+  const Eigen::MatrixXd P = X.selfadjointView<Eigen::Upper>();
+  set_counters(state, problem,
+               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
+                                                                    problem.R, P)
+                         : -1.0,
+               0.0);
+  state.counters["info"] = info;
+}
+#endif
+
+bool g_large = false;
+
+void element_counts(benchmark::internal::Benchmark* benchmark) {
+  std::vector<int> counts{5, 10, 20, 50, 100, 200};
+  if (g_large) counts.push_back(400);
+  for (const int scenario : {0, 1})
+    for (const int elements : counts) benchmark->Args({elements, scenario});
+  benchmark->ArgNames({"elements", "scenario"});
+  benchmark->Unit(benchmark::kMillisecond);
+  benchmark->Complexity(benchmark::oNCubed);
+  benchmark->MeasureProcessCPUTime();
+  benchmark->UseRealTime();
+}
+
+void register_benchmarks() {
+  benchmark::RegisterBenchmark("CareSignFunction", BM_CareSignFunction)->Apply(element_counts);
+  benchmark::RegisterBenchmark("CareSignFunctionNoCondition", BM_CareSignFunctionNoCondition)
+      ->Apply(element_counts);
+  benchmark::RegisterBenchmark("CareSchur", BM_CareSchur)->Apply(element_counts);
+  benchmark::RegisterBenchmark("CareSchurNoCondition", BM_CareSchurNoCondition)
+      ->Apply(element_counts);
+#ifdef BEAMLQR_HAVE_SLICOT
+  benchmark::RegisterBenchmark("SlicotSB02OD", BM_SlicotSB02OD)->Apply(element_counts);
+  benchmark::RegisterBenchmark("SlicotSB02MD", BM_SlicotSB02MD)->Apply(element_counts);
+#endif
+  benchmark::RegisterBenchmark("DenseProduct", BM_DenseProduct)->Apply(element_counts);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> arguments;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--large") == 0) {
+      g_large = true;
+    } else {
+      arguments.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(arguments.size());
+  register_benchmarks();
+  benchmark::Initialize(&count, arguments.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

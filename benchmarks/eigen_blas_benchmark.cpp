@@ -1,0 +1,52 @@
+// The dense kernels of the sign-function iteration (partial-pivoting LU with inverse, and a
+// product) at the orders of the beam Hamiltonians, built twice: with Eigen's own kernels
+// (bench_eigen_kernels) and with EIGEN_USE_BLAS + EIGEN_USE_LAPACKE handing them to
+// OpenBLAS (bench_eigen_kernels_blas). Compare the two runs to decide whether the library
+// should be built with Eigen's BLAS back end.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+
+namespace {
+
+void BM_Inverse(benchmark::State& state) {
+  const Eigen::Index order = state.range(0);
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(order, order) +
+                            static_cast<double>(order) * Eigen::MatrixXd::Identity(order, order);
+  Eigen::MatrixXd Y(order, order);
+  for (auto _ : state) {
+    Y = Eigen::PartialPivLU<Eigen::MatrixXd>(X).inverse();
+    benchmark::DoNotOptimize(Y.data());
+  }
+}
+
+void BM_Product(benchmark::State& state) {
+  const Eigen::Index order = state.range(0);
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(order, order);
+  const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(order, order);
+  Eigen::MatrixXd Z(order, order);
+  for (auto _ : state) {
+    Z.noalias() = X * Y;
+    benchmark::DoNotOptimize(Z.data());
+  }
+}
+
+// Orders 2n of the distributed-scenario Hamiltonians at 20, 50, 100, 200 elements.
+BENCHMARK(BM_Inverse)
+    ->Arg(152)
+    ->Arg(392)
+    ->Arg(792)
+    ->Arg(1592)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Product)
+    ->Arg(152)
+    ->Arg(392)
+    ->Arg(792)
+    ->Arg(1592)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,110 @@
+#pragma once
+/// @file
+/// Continuous-time algebraic Riccati equation (CARE)
+///   A^T P + P A - (P B + N) R^-1 (B^T P + N^T) + Q = 0
+/// for the stabilizing solution P, with diagnostics (residual, condition, forward error).
+
+#include <Eigen/Dense>
+#include <limits>
+#include <string>
+
+#include "beamlqr/core/error.hpp"
+
+namespace beamlqr::control {
+
+/// Solution method of solve_care.
+enum class CareMethod {
+  /// Laub's (1979) Schur method: ordered real Schur form of the Hamiltonian (LAPACK dgees
+  /// with the open left half-plane selected first), P = U21 U11^-1.
+  Schur,
+  /// Scaled matrix sign function of the Hamiltonian (Byers 1987), in its symmetric form.
+  SignFunction,
+};
+
+/// "schur" or "sign-function".
+[[nodiscard]] const char* to_string(CareMethod method) noexcept;
+
+/// Options of solve_care; the defaults suit stiff structural models.
+struct CareOptions {
+  /// Schur is the faster of the two on the beam models (benchmarks/care_benchmark.cpp:
+  /// 13-16 sign steps cost about twice one ordered Schur form), equally accurate after
+  /// refinement.
+  CareMethod method = CareMethod::Schur;
+  /// Symplectic diagonal balancing of the Hamiltonian by powers of two, which finds the
+  /// energy coordinates (omega q, q') of a modal model and includes the block scaling
+  /// P = c P', c = sqrt(||Q||/||G||) (SLICOT SB02MD, SCAL = 'G'). Exact: no rounding.
+  bool balance = true;
+  int max_iterations = 100;      ///< sign-function steps before info = NoConvergence
+  int max_refinement_steps = 3;  ///< Newton-Kleinman steps at most
+  /// Refine while the relative residual, in the caller's or in the balanced coordinates,
+  /// exceeds this; a step that reduces neither is discarded and ends the refinement, a step
+  /// that reduces it less than 4-fold (the round-off floor) is kept and ends it.
+  /// The default, one unit roundoff, makes one Newton step the rule: a residual of a few
+  /// eps can still leave small entries of P (and of the gain) with errors of ~100 eps.
+  double refinement_target = std::numeric_limits<double>::epsilon();
+  bool estimate_condition = true;  ///< fill condition_estimate and forward_error_estimate
+};
+
+/// Solution and diagnostics. Starts as a failure (info = NumericalIssue, NaN numbers).
+struct CareResult {
+  Eigen::MatrixXd P;                   ///< stabilizing solution, exactly symmetric
+  Eigen::MatrixXd gain;                ///< F = R^-1 (B^T P + N^T); u = -F x
+  Eigen::VectorXcd closed_loop_poles;  ///< eigenvalues of A - B F, all with Re < 0
+  /// ||A^T P + P A - P G P + Q||_F / (||Q||_F + 2||A^T P||_F + ||P G P||_F), G = B R^-1 B^T
+  /// (with N: of the equivalent equation with A - B R^-1 N^T, Q - N R^-1 N^T).
+  double relative_residual = std::numeric_limits<double>::quiet_NaN();
+  /// ||P0 - P0^T||_F / ||P0||_F of the method's unsymmetrized P0 (U21 U11^-1 or the
+  /// least-squares solution of the sign method), before symmetrization and refinement.
+  double symmetry_defect = std::numeric_limits<double>::quiet_NaN();
+  /// First-order relative condition number of P (Kenney & Hewer 1990), estimated as in
+  /// SLICOT SB02RD: sep^-1 (||Q|| + 2||A|| ||P|| + ||G|| ||P||^2) / ||P|| (Frobenius norms,
+  /// balanced coordinates), with sep^-1 = ||Omega^-1||, Omega(X) = Ac^T X + X Ac.
+  double condition_estimate = std::numeric_limits<double>::quiet_NaN();
+  /// Estimated ||P - P_exact||_F / ||P||_F: sep^-1 (||residual|| + its rounding error)
+  /// / ||P|| (SB02RD's FERR in spirit; first order, balanced coordinates).
+  double forward_error_estimate = std::numeric_limits<double>::quiet_NaN();
+  int iterations = 0;        ///< sign-function steps (0 for Schur)
+  int refinement_steps = 0;  ///< accepted Newton-Kleinman steps
+  CareMethod method = CareMethod::Schur;
+  ComputationInfo info = ComputationInfo::NumericalIssue;  ///< NoConvergence: limit hit
+
+  /// One line: method, info, residual, iterations, condition and error estimates.
+  [[nodiscard]] std::string report() const;
+};
+
+/// Stabilizing solution of A^T P + P A - P B R^-1 B^T P + Q = 0 (Laub 1979; paper eq. 42).
+/// Balances the Hamiltonian (CareOptions::balance), solves with CareOptions::method, refines
+/// by Newton-Kleinman (Kleinman 1968) until the residual reaches round-off, and reports
+/// the diagnostics of CareResult.
+/// @throws std::invalid_argument on non-conforming or empty sizes, non-finite entries, Q or
+///         R not symmetric, R not positive definite, Q not positive semidefinite, or
+///         invalid options (naming the problem and the values).
+/// @throws beamlqr::NumericalError when no stabilizing solution exists: the Hamiltonian has
+///         eigenvalues on or numerically at the imaginary axis (an uncontrollable or
+///         unobservable mode there).
+[[nodiscard]] CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& R,
+                                    const CareOptions& options = {});
+
+/// As above with the cross term: cost integrand x^T Q x + 2 x^T N u + u^T R u, gain
+/// F = R^-1 (B^T P + N^T). Requires [Q, N; N^T, R] >= 0 (checked as Q - N R^-1 N^T >= 0).
+/// @throws as solve_care; also if N is not n x m.
+[[nodiscard]] CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& R,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& N,
+                                    const CareOptions& options);
+
+/// The relative residual of CareResult for a given P (no cross term), G = B R^-1 B^T formed
+/// through the Cholesky factor of R.
+/// @throws std::invalid_argument on non-conforming sizes or R not positive definite.
+[[nodiscard]] double care_relative_residual(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& R,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& P);
+
+}  // namespace beamlqr::control

@@ -1,0 +1,246 @@
+#pragma once
+/// @file
+/// Continuous-time Lyapunov equations A^T X + X A + Q = 0 by the Bartels-Stewart method on
+/// the real Schur form (Bartels & Stewart 1972). The kernel is generic in the scalar type so
+/// that tests can solve the same equation in long double or quad precision; the double
+/// entry points take the Schur form from LAPACK.
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "beamlqr/core/error.hpp"
+
+namespace beamlqr::control {
+
+/// Solves T^T Y + Y T = C in place (C is overwritten by Y) for an upper quasi-triangular T
+/// (the real Schur form: 1x1 and 2x2 diagonal blocks, the latter marked by a non-zero
+/// subdiagonal entry). C must be symmetric; Y is then symmetric and only the blocks on and
+/// below the diagonal are solved, the others mirrored. Each diagonal block pair is a
+/// Kronecker system of order <= 4 (Bartels & Stewart 1972).
+/// @throws beamlqr::NumericalError when a block pair is singular to working precision
+///         (eigenvalues with lambda_i + lambda_j ~ 0: the equation has no unique solution).
+template <class Scalar>
+void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& T,
+                                     Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& C) {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using std::abs;
+  const Eigen::Index n = T.rows();
+  Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1> start(n + 1);
+  Eigen::Index blocks = 0;
+  for (Eigen::Index k = 0; k < n;) {
+    start(blocks++) = k;
+    k += (k + 1 < n && T(k + 1, k) != Scalar(0)) ? 2 : 1;
+  }
+  start(blocks) = n;
+  // A block pair whose Kronecker matrix has a pivot below this is treated as singular: it
+  // is the perturbation of lambda_i + lambda_j that rounding T's entries alone can produce
+  // (LAPACK dtrsyl's smin; dtrsyl perturbs such pivots, we report them).
+  const Scalar t_norm = T.cwiseAbs().maxCoeff();
+  const Scalar singular_pivot = std::numeric_limits<Scalar>::epsilon() * (t_norm > 0 ? t_norm : 1);
+  for (Eigen::Index bj = 0; bj < blocks; ++bj) {
+    const Eigen::Index cj = start(bj), sj = start(bj + 1) - cj;
+    // Contribution of the solved columns 0..cj-1 (the terms Y_il T_lj, l < j).
+    if (cj > 0) {
+      C.block(cj, cj, n - cj, sj).noalias() -= C.block(cj, 0, n - cj, cj) * T.block(0, cj, cj, sj);
+    }
+    for (Eigen::Index bi = bj; bi < blocks; ++bi) {
+      const Eigen::Index ri = start(bi), si = start(bi + 1) - ri;
+      Matrix rhs = C.block(ri, cj, si, sj);
+      // Terms T_ki^T Y_kj for cj <= k < ri (rows above cj were folded in by symmetry).
+      if (ri > cj) {
+        rhs.noalias() -= T.block(cj, ri, ri - cj, si).transpose() * C.block(cj, cj, ri - cj, sj);
+      }
+      // Contributions of rows above cj: T_ki^T Y_kj for k < cj, with Y_kj = Y_jk^T known.
+      if (cj > 0) {
+        rhs.noalias() -= T.block(0, ri, cj, si).transpose() * C.block(0, cj, cj, sj);
+      }
+      // Kronecker system (I (x) T_ii^T + T_jj^T (x) I) vec(Y_ij) = vec(rhs).
+      const Eigen::Index m = si * sj;
+      Matrix kron = Matrix::Zero(m, m);
+      for (Eigen::Index q = 0; q < sj; ++q) {
+        for (Eigen::Index p = 0; p < si; ++p) {
+          for (Eigen::Index pp = 0; pp < si; ++pp)
+            kron(q * si + p, q * si + pp) += T(ri + pp, ri + p);
+          for (Eigen::Index qq = 0; qq < sj; ++qq)
+            kron(q * si + p, qq * si + p) += T(cj + qq, cj + q);
+        }
+      }
+      Eigen::FullPivLU<Matrix> lu(kron);
+      const Scalar min_pivot = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
+      if (!(min_pivot > singular_pivot)) {
+        std::ostringstream message;
+        message << "solve_quasi_triangular_lyapunov: singular Lyapunov operator (eigenvalues "
+                   "with lambda_i + lambda_j ~ 0 at diagonal blocks "
+                << bi << ", " << bj << ")";
+        throw NumericalError(message.str());
+      }
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1> vec_rhs(m);
+      for (Eigen::Index q = 0; q < sj; ++q)
+        for (Eigen::Index p = 0; p < si; ++p) vec_rhs(q * si + p) = rhs(p, q);
+      const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> y = lu.solve(vec_rhs);
+      for (Eigen::Index q = 0; q < sj; ++q) {
+        for (Eigen::Index p = 0; p < si; ++p) {
+          C(ri + p, cj + q) = y(q * si + p);
+          C(cj + q, ri + p) = y(q * si + p);
+        }
+      }
+    }
+  }
+}
+
+/// Bartels-Stewart solver for A^T X + X A + Q = 0 that keeps the real Schur form
+/// A = U T U^T, so that many right-hand sides (Newton-Kleinman steps, condition estimation)
+/// cost O(n^3) each without refactorising A.
+template <class Scalar>
+class LyapunovSolverT {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  /// From a real Schur form A = U T U^T (T upper quasi-triangular, U orthogonal).
+  LyapunovSolverT(Matrix schur_form, Matrix schur_vectors)
+      : schur_form_(std::move(schur_form)), schur_vectors_(std::move(schur_vectors)) {}
+
+  /// Computes the real Schur form with Eigen (any scalar type Eigen supports).
+  /// @throws std::invalid_argument if A is not square or not finite;
+  ///         beamlqr::NumericalError if the Schur iteration does not converge.
+  static LyapunovSolverT from_matrix(const Matrix& A) {
+    require(A.rows() == A.cols() && A.rows() > 0, "LyapunovSolver: A must be square and non-empty");
+    require(A.allFinite(), "LyapunovSolver: A has non-finite entries");
+    Eigen::RealSchur<Matrix> schur(A);
+    if (schur.info() != Eigen::Success) {
+      throw NumericalError("LyapunovSolver: real Schur iteration did not converge");
+    }
+    return LyapunovSolverT(schur.matrixT(), schur.matrixU());
+  }
+
+  /// X with A^T X + X A + Q = 0 (Q symmetric, n x n).
+  /// @throws std::invalid_argument on a size mismatch; beamlqr::NumericalError if the
+  ///         equation is singular (lambda_i + lambda_j ~ 0).
+  [[nodiscard]] Matrix solve(const Matrix& Q) const {
+    check_size(Q);
+    Matrix C = -(schur_vectors_.transpose() * Q * schur_vectors_);
+    symmetrize(C);
+    solve_quasi_triangular_lyapunov<Scalar>(schur_form_, C);
+    Matrix X = schur_vectors_ * C * schur_vectors_.transpose();
+    symmetrize(X);
+    return X;
+  }
+
+  /// X with A X + X A^T + Q = 0, the adjoint equation (used by norm estimators). With the
+  /// reversal permutation Pi, T Y + Y T^T = C becomes S^T Y' + Y' S = C' for the upper
+  /// quasi-triangular S = Pi T^T Pi, Y' = Pi Y Pi.
+  [[nodiscard]] Matrix solve_adjoint(const Matrix& Q) const {
+    check_size(Q);
+    const Matrix flipped_form = schur_form_.transpose().reverse();
+    Matrix C = -(schur_vectors_.transpose() * Q * schur_vectors_);
+    symmetrize(C);
+    Matrix flipped = C.reverse();
+    solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
+    const Matrix Y = flipped.reverse();
+    Matrix X = schur_vectors_ * Y * schur_vectors_.transpose();
+    symmetrize(X);
+    return X;
+  }
+
+  /// Eigenvalues of A, read from the diagonal blocks of T.
+  [[nodiscard]] Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> eigenvalues() const {
+    using std::abs;
+    using std::sqrt;
+    const Eigen::Index n = schur_form_.rows();
+    Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> values(n);
+    for (Eigen::Index k = 0; k < n;) {
+      if (k + 1 < n && schur_form_(k + 1, k) != Scalar(0)) {
+        const Scalar a = schur_form_(k, k), b = schur_form_(k, k + 1);
+        const Scalar c = schur_form_(k + 1, k), d = schur_form_(k + 1, k + 1);
+        const Scalar mean = (a + d) / Scalar(2);
+        const Scalar imag = sqrt(abs((a - d) * (a - d) / Scalar(4) + b * c));
+        values(k) = std::complex<Scalar>(mean, imag);
+        values(k + 1) = std::complex<Scalar>(mean, -imag);
+        k += 2;
+      } else {
+        values(k) = std::complex<Scalar>(schur_form_(k, k), Scalar(0));
+        k += 1;
+      }
+    }
+    return values;
+  }
+
+  [[nodiscard]] Eigen::Index size() const { return schur_form_.rows(); }
+  [[nodiscard]] const Matrix& schur_form() const { return schur_form_; }
+  [[nodiscard]] const Matrix& schur_vectors() const { return schur_vectors_; }
+
+  /// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for the Lyapunov operator
+  /// Omega(X) = A^T X + X A on symmetric matrices in the Frobenius norm, by `iterations`
+  /// steps of the power method on Omega^-* Omega^-1. Works in Schur coordinates, where the
+  /// norm is the same (U is orthogonal), so each step costs two quasi-triangular solves.
+  [[nodiscard]] Scalar inverse_operator_norm_estimate(int iterations = 4) const {
+    const Eigen::Index n = schur_form_.rows();
+    const Matrix flipped_form = schur_form_.transpose().reverse();
+    Matrix X = Matrix::Ones(n, n) + Matrix::Identity(n, n);
+    X /= X.norm();
+    Scalar estimate(0);
+    for (int k = 0; k < iterations; ++k) {
+      Matrix Y = X;
+      solve_quasi_triangular_lyapunov<Scalar>(schur_form_, Y);
+      const Scalar y_norm = Y.norm();
+      if (y_norm > estimate) estimate = y_norm;
+      Matrix flipped = (Y / y_norm).reverse();
+      solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
+      X = flipped.reverse();
+      X /= X.norm();
+    }
+    return estimate;
+  }
+
+ private:
+  void check_size(const Matrix& Q) const {
+    require(Q.rows() == schur_form_.rows() && Q.cols() == schur_form_.rows(),
+            "LyapunovSolver: Q must be " + std::to_string(schur_form_.rows()) + " x " +
+                std::to_string(schur_form_.rows()) + ", got " + std::to_string(Q.rows()) + " x " +
+                std::to_string(Q.cols()));
+  }
+  static void symmetrize(Matrix& M) {
+    const Matrix upper = M.transpose();
+    M = (M + upper) / Scalar(2);
+  }
+
+  Matrix schur_form_;
+  Matrix schur_vectors_;
+};
+
+/// Double-precision solver.
+using LyapunovSolver = LyapunovSolverT<double>;
+
+/// LyapunovSolver for A with the real Schur form from LAPACK (dgees), faster than Eigen's.
+/// @throws std::invalid_argument if A is not square, empty or not finite;
+///         beamlqr::NumericalError if the Schur iteration does not converge.
+[[nodiscard]] LyapunovSolver make_lyapunov_solver(const Eigen::Ref<const Eigen::MatrixXd>& A);
+
+/// X solving A^T X + X A + Q = 0 (Bartels & Stewart 1972), Q symmetric, in coordinates
+/// balanced by a diagonal similarity of powers of two (exact). For a Hurwitz A and
+/// Q >= 0, X >= 0 is the observability-type Gramian X = int_0^inf e^{A^T t} Q e^{A t} dt.
+/// @throws std::invalid_argument on non-square or non-conforming sizes, non-finite entries
+///         or a non-symmetric Q; beamlqr::NumericalError if lambda_i(A) + lambda_j(A) ~ 0.
+[[nodiscard]] Eigen::MatrixXd solve_lyapunov(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& Q);
+
+/// ||A^T X + X A + Q||_F / (||Q||_F + 2 ||A^T X||_F), the backward-error measure of a
+/// Lyapunov solution (the Lyapunov analogue of care_relative_residual).
+template <class Scalar>
+[[nodiscard]] Scalar lyapunov_relative_residual(
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& A,
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& Q,
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& X) {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const Matrix AtX = A.transpose() * X;
+  const Matrix residual = AtX + AtX.transpose() + Q;
+  const Scalar scale = Q.norm() + Scalar(2) * AtX.norm();
+  return scale > Scalar(0) ? Scalar(residual.norm() / scale) : Scalar(residual.norm());
+}
+
+}  // namespace beamlqr::control

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Natural frequencies and mode shapes of the finite element beam.
+
+#include <Eigen/Core>
+
+#include "beamlqr/fem/beam_model.hpp"
+
+namespace beamlqr::fem {
+
+/// Scaling of each mode shape phi_i.
+enum class ModeNormalization {
+  MassNormalized,  ///< phi_i^T M phi_i = 1 (Phi^T M Phi = I)
+  UnitMaximum      ///< max |w| over the nodes = 1 (deflection DOFs only)
+};
+
+struct ModalOptions {
+  int modes = -1;  ///< number of lowest modes kept, 1..free DOFs; -1 keeps all
+  ModeNormalization normalization = ModeNormalization::MassNormalized;
+};
+
+/// The modal model of eqs. 33-35: (K - omega_i^2 M) phi_i = 0.
+struct ModalModel {
+  Eigen::VectorXd frequencies;     ///< omega_i, rad/s, ascending
+  Eigen::MatrixXd shapes;          ///< Phi, free DOFs x m
+  Eigen::VectorXd modal_mass;      ///< diag(Phi^T M Phi): ones when mass-normalised
+  Eigen::VectorXd damping_ratios;  ///< zeta_i (BeamParameters::damping_ratio for all)
+};
+
+/// Solves (K - omega^2 M) phi = 0 (paper eq. 33) for the lowest `options.modes` modes.
+/// The pencil is solved as M phi = mu K phi, mu = 1/omega^2, by a Cholesky factor of K and a
+/// dense symmetric eigensolver: the backward error eps mu_max = eps / omega_1^2 is then
+/// relative to the *lowest* modes, which keep full relative accuracy; the M-Cholesky form
+/// would give them eps omega_max^2 / omega_1^2 ~ 2 N_e^4 eps instead (measured at 160
+/// elements: 6.6e-10 against 4.2e-8 for omega_1). The price is paid by the top of the mesh's
+/// spectrum, relative error ~ n eps omega_i^2 / omega_1^2, where the discretisation error is
+/// O(1) anyway. Each shape is renormalised from its computed phi^T M phi and signed so that
+/// its largest |w| is positive (UnitMaximum: divided by that entry, which becomes exactly 1).
+/// Dense O(n^3): fine up to a few thousand DOFs.
+/// @throws std::invalid_argument if a mode has no nodal deflection (one pinned-pinned element).
+/// @throws std::invalid_argument unless options.modes is -1 or in 1..free DOFs.
+/// @throws beamlqr::NumericalError if K is not positive definite or the eigensolver fails.
+[[nodiscard]] ModalModel compute_modal_model(const BeamModel& model,
+                                             const ModalOptions& options = {});
+
+/// Worst-case relative frequency change when every stiffness entry is perturbed by one unit
+/// roundoff, |delta omega_i| / omega_i <= eps |phi_i|^T |K| |phi_i| / (2 phi_i^T K phi_i)
+/// (first-order eigenvalue perturbation, Wilkinson 1965): the level below which a
+/// discretisation error cannot be measured. Independent of the shapes' normalisation.
+/// @throws std::invalid_argument if the shapes do not have model.free_dofs() rows.
+[[nodiscard]] Eigen::VectorXd frequency_rounding_bound(const BeamModel& model,
+                                                       const ModalModel& modal);
+
+/// Modal assurance criterion MAC(a, b) = (a^T b)^2 / ((a^T a)(b^T b)) in [0, 1]: 1 when the
+/// vectors are parallel (either sign), 0 when orthogonal (Allemang & Brown 1982).
+/// @throws std::invalid_argument on different sizes, empty or zero vectors.
+[[nodiscard]] double modal_assurance_criterion(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                               const Eigen::Ref<const Eigen::VectorXd>& b);
+
+}  // namespace beamlqr::fem

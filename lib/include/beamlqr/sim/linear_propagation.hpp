@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// Exact propagation of a linear time-invariant system x' = A x (a closed loop A - B F).
+
+#include <Eigen/Core>
+
+#include "beamlqr/sim/trajectory.hpp"
+
+namespace beamlqr::sim {
+
+/// How propagate_linear evaluates e^{A t}.
+enum class PropagationMethod {
+  Automatic,           ///< eigendecomposition if well conditioned, else matrix exponential
+  Eigendecomposition,  ///< x(t) = V e^{Lambda (t - t_0)} V^{-1} x_0, any output times
+  MatrixExponential    ///< x_{k+1} = e^{A (t_{k+1} - t_k)} x_k, Pade scaling and squaring
+};
+
+struct PropagationOptions {
+  PropagationMethod method = PropagationMethod::Automatic;
+  /// Automatic uses the eigendecomposition only while cond_2(V) <= this bound. Its error is
+  /// about cond_2(V) * n * eps relative to ||x||, so 1e4 keeps it below ~1e-10 for n ~ 200.
+  double max_eigenvector_condition = 1e4;
+};
+
+/// x(t_k) = e^{A (t_k - t_0)} x_0 at every output time t_k = times(k), t_0 = times(0).
+///
+/// Both methods first balance A by an exact power-of-two diagonal similarity
+/// A~ = D^{-1} A D (Parlett and Reinsch 1969): for structural systems x = [q; q'] this removes
+/// the omega^2 : 1 disparity of the rows, which otherwise makes V look ill conditioned
+/// (cond ~ omega_max) and inflates ||A t||. On A~:
+///  - Eigendecomposition: V, Lambda from Eigen's real Schur based EigenSolver; each output
+///    costs one complex n x n product; nothing accumulates from output to output (Re
+///    lambda <= 0 keeps every factor e^{lambda t} bounded), the only growth being the phase
+///    error eps |lambda| t that rounding lambda and t already implies.
+///    Needs a diagonalizable A with cond_2(V) modest: the condition is measured and stored.
+///  - MatrixExponential: e^{A~ h} by Higham's (2005) Pade-13 scaling and squaring
+///    (Eigen's MatrixFunctions), accurate to its condition (~ ||A~ h|| eps) for any step h,
+///    however stiff; one exponential per distinct step, and a grid whose steps agree within
+///    8 eps max|t| is stepped with the one h = (t_last - t_0) / steps. Works for defective A
+///    (e.g. a double integrator); over k steps the error grows like (k + ||A~|| t) eps.
+/// @throws std::invalid_argument if A is not square or not finite, x0 does not conform, or
+///   times is empty, not finite or not strictly increasing.
+/// @throws beamlqr::NumericalError if Eigendecomposition was requested and A is not
+///   diagonalizable to the stated condition bound.
+[[nodiscard]] Trajectory propagate_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                          const Eigen::Ref<const Eigen::VectorXd>& x0,
+                                          const Eigen::Ref<const Eigen::VectorXd>& times,
+                                          const PropagationOptions& options = {});
+
+}  // namespace beamlqr::sim

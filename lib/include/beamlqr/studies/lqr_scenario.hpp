@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The LQR problems of the paper's Section 3.4 on the finite element beam, built once for
+/// the `lqr` subcommand, the tests and the Riccati benchmark.
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "beamlqr/fem/beam_parameters.hpp"
+
+namespace beamlqr::studies {
+
+/// Actuator layout and weights of an LQR study.
+enum class LqrScenario {
+  /// Section 3.4.1: a force and a torque at every free node (L_u = I),
+  /// Q = diag(I, 0.01 I), R = 0.01 I.
+  Distributed,
+  /// Section 3.4.2: point forces at x = L/3, L/2, 2L/3, Q = diag(I, 0.1 I), R = 0.1 I.
+  Point,
+};
+
+/// "distributed" or "point".
+[[nodiscard]] const char* to_string(LqrScenario scenario) noexcept;
+
+/// Parses "distributed" or "point". @throws std::invalid_argument naming the text.
+[[nodiscard]] LqrScenario parse_lqr_scenario(const std::string& text);
+
+/// x' = A x + B u in mass-normalised modal coordinates x = (q_m, q_m'), all modes kept,
+/// with the weights of the scenario and the paper's initial condition.
+struct LqrProblem {
+  Eigen::MatrixXd A;   ///< 2m x 2m, fem::modal_state_space
+  Eigen::MatrixXd B;   ///< 2m x inputs
+  Eigen::MatrixXd Q;   ///< state weight, diag(I_m, w I_m)
+  Eigen::MatrixXd R;   ///< input weight, r I
+  Eigen::VectorXd x0;  ///< first min(15, m) modal displacements 1e-5, all else 0
+};
+
+/// Builds the scenario on the beam `parameters` (Table 1 defaults; `elements` sets N_e).
+/// @throws std::invalid_argument on invalid parameters (fem::BeamParameters::validate).
+[[nodiscard]] LqrProblem make_lqr_problem(LqrScenario scenario,
+                                          const fem::BeamParameters& parameters);
+
+}  // namespace beamlqr::studies

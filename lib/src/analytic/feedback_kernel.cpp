@@ -1,0 +1,134 @@
+#include "beamlqr/analytic/feedback_kernel.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/error.hpp"
+
+namespace beamlqr::analytic {
+namespace {
+
+struct SplitWeight {
+  double full;
+  double regular;
+};
+
+// w_n and r_n = w_n - w_inf of one mode. Each difference is rewritten as a quotient
+// (sqrt(1 + e) - 1 = e / (sqrt(1 + e) + 1)), so r_n keeps full relative accuracy even when it
+// is 1e-26 (gamma ~ 1e26 at n = 10^6).
+SplitWeight split_weight(FeedbackKernel kernel, CostWeighting cost, double gamma) {
+  const double inverse_gamma = 1.0 / gamma;
+  switch (kernel) {
+    case FeedbackKernel::Paper: {
+      const double beta = paper_velocity_gain(gamma);
+      return {beta, inverse_gamma / (beta + 1.0)};
+    }
+    case FeedbackKernel::Green:
+      return {inverse_gamma, inverse_gamma};
+    case FeedbackKernel::Velocity:
+    case FeedbackKernel::Position:
+      break;
+  }
+  const ModalRiccatiGains gains = modal_riccati_gains(gamma, cost);
+  if (cost == CostWeighting::State) {
+    // w_inf = 1 for the velocity gain, 0 for the position gain.
+    if (kernel == FeedbackKernel::Position) return {gains.p12, gains.p12};
+    return {gains.p22, 2.0 * gains.p12 / (gains.p22 + 1.0)};
+  }
+  // Energy: p12 = 1 / (1 + s) with s = sqrt(1 + 1/gamma), so
+  // p12 - 1/2 = (1 - s) / (2 (1 + s)) = -(1/gamma) / (2 (1 + s)^2), and
+  // p22 - sqrt 2 = (1 + 2 p12 - 2) / (p22 + sqrt 2) = 2 (p12 - 1/2) / (p22 + sqrt 2).
+  const double s = std::sqrt(1.0 + inverse_gamma);
+  const double p12_minus_half = -inverse_gamma / (2.0 * (1.0 + s) * (1.0 + s));
+  if (kernel == FeedbackKernel::Position) return {gains.p12, p12_minus_half};
+  return {gains.p22, 2.0 * p12_minus_half / (gains.p22 + std::sqrt(2.0))};
+}
+
+double delta_weight(FeedbackKernel kernel, CostWeighting cost) {
+  switch (kernel) {
+    case FeedbackKernel::Paper:
+      return 1.0;
+    case FeedbackKernel::Velocity:
+      return cost == CostWeighting::State ? 1.0 : std::sqrt(2.0);
+    case FeedbackKernel::Position:
+      return cost == CostWeighting::State ? 0.0 : 0.5;
+    case FeedbackKernel::Green:
+      break;
+  }
+  return 0.0;
+}
+
+// lim gamma r_n (series in 1/gamma of the regular weights above): 1/2 for the paper's
+// sqrt(1 + 1/gamma) - 1 and for both gains of the state cost (p12 ~ 1/(2 gamma),
+// p22 - 1 ~ p12); -1/8 and -1/(8 sqrt 2) for p12 - 1/2 and p22 - sqrt 2 of the energy cost.
+double green_coefficient(FeedbackKernel kernel, CostWeighting cost) {
+  if (kernel == FeedbackKernel::Green) return 1.0;
+  if (kernel == FeedbackKernel::Paper || cost == CostWeighting::State) return 0.5;
+  return kernel == FeedbackKernel::Position ? -0.125 : -1.0 / (8.0 * std::sqrt(2.0));
+}
+
+}  // namespace
+
+const char* to_string(FeedbackKernel kernel) noexcept {
+  switch (kernel) {
+    case FeedbackKernel::Paper:
+      return "paper";
+    case FeedbackKernel::Velocity:
+      return "velocity";
+    case FeedbackKernel::Position:
+      return "position";
+    case FeedbackKernel::Green:
+      break;
+  }
+  return "green";
+}
+
+ModalKernelWeights feedback_kernel_weights(FeedbackKernel kernel, int ntr, CostWeighting cost,
+                                           ModeNormalization normalization) {
+  require(ntr >= 1, "feedback_kernel_weights: ntr must be >= 1, got " + std::to_string(ntr));
+  ModalKernelWeights result;
+  result.delta_weight = delta_weight(kernel, cost);
+  result.green_coefficient = green_coefficient(kernel, cost);
+  result.weights.resize(ntr);
+  result.regular_weights.resize(ntr);
+  const std::vector<double> roots = clamped_clamped_roots(ntr);
+  for (int i = 0; i < ntr; ++i) {
+    const double k2 = roots[i] * roots[i];
+    const double gamma = k2 * k2;
+    const SplitWeight split = split_weight(kernel, cost, gamma);
+    // Paper normalisation: ||h_n||^2 = 1 / (1 + 1/gamma), and the kernel weight is w_n/||h_n||^2.
+    const double scale = normalization == ModeNormalization::Paper ? 1.0 + 1.0 / gamma : 1.0;
+    result.weights(i) = split.full * scale;
+    result.regular_weights(i) = split.regular * scale;
+  }
+  return result;
+}
+
+Eigen::MatrixXd clamped_clamped_mode_table(const Eigen::Ref<const Eigen::VectorXd>& points, int ntr,
+                                           ModeNormalization normalization) {
+  require(ntr >= 1, "clamped_clamped_mode_table: ntr must be >= 1, got " + std::to_string(ntr));
+  for (Eigen::Index i = 0; i < points.size(); ++i)
+    require(
+        points(i) >= 0.0 && points(i) <= 1.0,
+        "clamped_clamped_mode_table: points must lie in [0, 1], got " + std::to_string(points(i)));
+  Eigen::MatrixXd table(points.size(), ntr);
+  for (int n = 1; n <= ntr; ++n) {
+    const ClampedClampedMode mode(n, normalization);
+    for (Eigen::Index i = 0; i < points.size(); ++i) table(i, n - 1) = mode.value(points(i));
+  }
+  return table;
+}
+
+Eigen::MatrixXd modal_kernel_matrix(const Eigen::Ref<const Eigen::MatrixXd>& row_modes,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& column_modes,
+                                    const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  require(row_modes.cols() == weights.size() && column_modes.cols() == weights.size(),
+          "modal_kernel_matrix: both mode tables need one column per weight, got " +
+              std::to_string(row_modes.cols()) + " and " + std::to_string(column_modes.cols()) +
+              " columns for " + std::to_string(weights.size()) + " weights");
+  return row_modes * weights.asDiagonal() * column_modes.transpose();
+}
+
+}  // namespace beamlqr::analytic

@@ -1,0 +1,327 @@
+#include "beamlqr/control/care.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "beamlqr/control/care_sign_function.hpp"
+#include "beamlqr/control/lyapunov.hpp"
+#include "hamiltonian_balancing.hpp"
+#include "lapack_inverse.hpp"
+#include "real_schur.hpp"
+#include "text.hpp"
+
+namespace beamlqr::control {
+namespace {
+
+using Matrix = Eigen::MatrixXd;
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+std::string size_text(const Eigen::Ref<const Matrix>& M) {
+  return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
+}
+
+void require_size(const char* name, const Eigen::Ref<const Matrix>& M, Eigen::Index rows,
+                  Eigen::Index cols) {
+  require(M.rows() == rows && M.cols() == cols, std::string("solve_care: ") + name + " must be " +
+                                                    std::to_string(rows) + " x " +
+                                                    std::to_string(cols) + ", got " + size_text(M));
+}
+
+// A matrix formed as C^T C or from symmetric data in floating point is symmetric to a few
+// ulps times its order; anything larger is a genuinely non-symmetric input.
+void require_symmetric(const char* name, const Eigen::Ref<const Matrix>& M) {
+  const double scale = M.cwiseAbs().maxCoeff();
+  const double asymmetry = (M - M.transpose()).cwiseAbs().maxCoeff();
+  const double tolerance = 4.0 * static_cast<double>(M.rows() + 4) * kEpsilon * scale;
+  require(asymmetry <= tolerance,
+          std::string("solve_care: ") + name + " is not symmetric (max |M - M^T| = " +
+              detail::to_text(asymmetry) + ", max |M| = " + detail::to_text(scale) + ")");
+}
+
+// The equation in the form the methods use: A^T P + P A - P Bt^T Bt P + Q = 0 with
+// Bt = L^-1 B^T (R = L L^T), the cross term folded into A and Q.
+struct RiccatiData {
+  Matrix A, Q, Bt, Nt;  // Nt = L^-1 N^T (empty without cross term)
+  Eigen::LLT<Matrix> cholesky;
+};
+
+RiccatiData prepare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                    const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                    const Matrix* N) {
+  const Eigen::Index n = A.rows(), m = B.cols();
+  require(n > 0 && A.cols() == n,
+          "solve_care: A must be square and non-empty, got " + size_text(A));
+  require(B.rows() == n && m > 0, "solve_care: B must have " + std::to_string(n) +
+                                      " rows and at least one column, got " + size_text(B));
+  require_size("Q", Q, n, n);
+  require_size("R", R, m, m);
+  if (N != nullptr) require_size("N", *N, n, m);
+  require(A.allFinite(), "solve_care: A has non-finite entries");
+  require(B.allFinite(), "solve_care: B has non-finite entries");
+  require(Q.allFinite(), "solve_care: Q has non-finite entries");
+  require(R.allFinite(), "solve_care: R has non-finite entries");
+  require(N == nullptr || N->allFinite(), "solve_care: N has non-finite entries");
+  require_symmetric("Q", Q);
+  require_symmetric("R", R);
+  RiccatiData data;
+  const Matrix R_symmetric = (R + R.transpose()) / 2.0;
+  data.cholesky.compute(R_symmetric);
+  // LLT succeeds on matrices that are positive definite to working precision; a pivot
+  // below n eps ||R|| is numerically singular and would make G unbounded.
+  const double r_scale = R_symmetric.cwiseAbs().maxCoeff();
+  const bool r_definite =
+      data.cholesky.info() == Eigen::Success &&
+      data.cholesky.matrixL().toDenseMatrix().diagonal().array().square().minCoeff() >
+          static_cast<double>(m) * kEpsilon * r_scale;
+  require(r_definite, "solve_care: R is not positive definite");
+  data.A = A;
+  data.Q = (Q + Q.transpose()) / 2.0;
+  data.Bt = data.cholesky.matrixL().solve(B.transpose());
+  if (N != nullptr) {
+    data.Nt = data.cholesky.matrixL().solve(N->transpose());
+    data.A.noalias() -= data.Bt.transpose() * data.Nt;
+    data.Q.noalias() -= data.Nt.transpose() * data.Nt;
+    data.Q = (data.Q + data.Q.transpose().eval()) / 2.0;
+  }
+  // Q >= 0 to working precision: eigenvalues above -n eps ||Q||_2 are round-off of zero.
+  const Eigen::VectorXd q_eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Matrix>(data.Q, Eigen::EigenvaluesOnly).eigenvalues();
+  const double q_smallest = q_eigenvalues.minCoeff();
+  const double q_norm = std::max(-q_smallest, q_eigenvalues.maxCoeff());
+  const double q_floor = -4.0 * static_cast<double>(n) * kEpsilon * q_norm;
+  require(q_smallest >= q_floor, std::string("solve_care: ") +
+                                     (N != nullptr ? "Q - N R^-1 N^T" : "Q") +
+                                     " is not positive semidefinite (smallest eigenvalue " +
+                                     detail::to_text(q_smallest) + ")");
+  return data;
+}
+
+double norm_or_one(double value) { return value > 0.0 ? value : 1.0; }
+
+// Residual of A^T P + P A - P G P + Q with G = Bt^T Bt, computed in the balanced
+// coordinates, and its relative size there and in the caller's coordinates. Every term
+// M maps to D^-1 M D^-1 between the two (D diagonal, powers of two), so both norms come from
+// one evaluation, and the caller's residual is the one a direct evaluation would give.
+struct Residual {
+  Matrix matrix;
+  double relative = 0.0;           // in the caller's coordinates (CareResult)
+  double relative_balanced = 0.0;  // in the balanced coordinates
+  double scale = 0.0;              // ||Q|| + 2||A^T P|| + ||P G P||, balanced
+  [[nodiscard]] double merit() const { return std::max(relative, relative_balanced); }
+};
+
+Residual riccati_residual(const Matrix& A, const Matrix& Bt, const Matrix& Q, const Matrix& P,
+                          const Eigen::VectorXd& d_inverse) {
+  const Matrix AtP = A.transpose() * P;
+  const Matrix BtP = Bt * P;
+  const Matrix PGP = BtP.transpose() * BtP;
+  Residual residual;
+  residual.matrix = AtP + AtP.transpose() - PGP + Q;
+  residual.scale = Q.norm() + 2.0 * AtP.norm() + PGP.norm();
+  residual.relative_balanced = residual.matrix.norm() / norm_or_one(residual.scale);
+  const auto original_norm = [&d_inverse](const Matrix& M) {
+    return (d_inverse.asDiagonal() * M * d_inverse.asDiagonal()).norm();
+  };
+  const double original_scale = original_norm(Q) + 2.0 * original_norm(AtP) + original_norm(PGP);
+  residual.relative = original_norm(residual.matrix) / norm_or_one(original_scale);
+  return residual;
+}
+
+[[noreturn]] void throw_no_stabilizing_solution(const std::string& detail_text) {
+  throw NumericalError(
+      "solve_care: no stabilizing solution: " + detail_text +
+      " (the Hamiltonian has eigenvalues on or numerically at the imaginary axis: a mode "
+      "there is not stabilizable by B or not detectable through Q)");
+}
+
+struct MethodSolution {
+  Matrix P;
+  int iterations = 0;
+  ComputationInfo info = ComputationInfo::Success;
+};
+
+MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q) {
+  const Eigen::Index n = A.rows();
+  Matrix H(2 * n, 2 * n);
+  H << A, -G, -Q, -A.transpose();
+  const detail::RealSchurForm schur = detail::real_schur(H, detail::SchurOrdering::StableFirst);
+  if (schur.leading_selected != n) {
+    throw_no_stabilizing_solution(
+        std::to_string(schur.leading_selected) +
+        " Hamiltonian eigenvalues have Re < 0, not n = " + std::to_string(n));
+  }
+  const Matrix U11 = schur.schur_vectors.topLeftCorner(n, n);
+  const Matrix U21 = schur.schur_vectors.bottomLeftCorner(n, n);
+  const Eigen::PartialPivLU<Matrix> lu(U11.transpose());
+  // U11 is invertible exactly when the stable subspace is a graph [I; P]; rcond below eps
+  // means it is not, to working precision.
+  if (!(lu.rcond() > kEpsilon)) {
+    throw_no_stabilizing_solution("the stable invariant subspace is not a graph (rcond(U11) = " +
+                                  detail::to_text(lu.rcond()) + ")");
+  }
+  MethodSolution solution;
+  solution.P = lu.solve(U21.transpose()).transpose();
+  return solution;
+}
+
+MethodSolution solve_by_sign_function(const Matrix& A, const Matrix& G, const Matrix& Q,
+                                      int max_iterations) {
+  const SignFunctionCareSolution<double> sign =
+      care_sign_function<double>(A, G, Q, max_iterations, detail::LapackInverse{});
+  if (sign.info == ComputationInfo::NumericalIssue) {
+    throw_no_stabilizing_solution("the sign-function iterate became singular after " +
+                                  std::to_string(sign.iterations) + " steps");
+  }
+  MethodSolution solution;
+  solution.P = sign.P;
+  solution.iterations = sign.iterations;
+  solution.info = sign.info;
+  return solution;
+}
+
+double symmetry_defect(const Matrix& P) {
+  return (P - P.transpose()).norm() / norm_or_one(P.norm());
+}
+
+CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Matrix>& B,
+                 const Eigen::Ref<const Matrix>& Q_in, const Eigen::Ref<const Matrix>& R,
+                 const Matrix* N, const CareOptions& options) {
+  require(options.max_iterations >= 1, "solve_care: options.max_iterations must be >= 1, got " +
+                                           std::to_string(options.max_iterations));
+  require(options.max_refinement_steps >= 0,
+          "solve_care: options.max_refinement_steps must be >= 0, got " +
+              std::to_string(options.max_refinement_steps));
+  require(options.refinement_target >= 0.0,
+          "solve_care: options.refinement_target must be >= 0, got " +
+              detail::to_text(options.refinement_target));
+  const RiccatiData data = prepare(A_in, B, Q_in, R, N);
+  const Eigen::Index n = data.A.rows();
+
+  // Balanced coordinates x = D x~: A~ = D^-1 A D, Bt~ = Bt D^-1, Q~ = D Q D, P = D^-1 P~ D^-1.
+  const Eigen::VectorXd d = options.balance ? detail::balance_hamiltonian(data.A, data.Bt, data.Q)
+                                            : Eigen::VectorXd::Ones(n);
+  const Matrix A = d.cwiseInverse().asDiagonal() * data.A * d.asDiagonal();
+  const Matrix Bt = data.Bt * d.cwiseInverse().asDiagonal();
+  const Matrix Q = d.asDiagonal() * data.Q * d.asDiagonal();
+  const Matrix G = Bt.transpose() * Bt;
+
+  CareResult result;
+  result.method = options.method;
+  MethodSolution solution = options.method == CareMethod::Schur
+                                ? solve_by_schur(A, G, Q)
+                                : solve_by_sign_function(A, G, Q, options.max_iterations);
+  result.iterations = solution.iterations;
+  result.symmetry_defect = symmetry_defect(solution.P);
+  Matrix P = (solution.P + solution.P.transpose()) / 2.0;
+  if (!P.allFinite()) throw_no_stabilizing_solution("the computed solution is not finite");
+
+  // Newton-Kleinman: (A - G P)^T X + X (A - G P) = -Res(P), P <- P + X (Kleinman 1968).
+  const Eigen::VectorXd d_inverse = d.cwiseInverse();
+  Residual residual = riccati_residual(A, Bt, Q, P, d_inverse);
+  // An unconverged iterate is returned as it is, with its status: refining it would hide
+  // the iteration limit, and it need not be stabilizing.
+  const bool converged = solution.info == ComputationInfo::Success;
+  for (int step = 0; converged && step < options.max_refinement_steps &&
+                     residual.merit() > options.refinement_target;
+       ++step) {
+    const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
+    if (!closed_loop.allFinite()) break;
+    Matrix correction;
+    try {
+      correction = make_lyapunov_solver(closed_loop).solve(residual.matrix);
+    } catch (const NumericalError&) {
+      break;  // P is not stabilizing enough to refine; the pole check below decides.
+    }
+    const Matrix candidate = P + correction;
+    Residual candidate_residual = riccati_residual(A, Bt, Q, candidate, d_inverse);
+    if (!(candidate_residual.merit() < residual.merit())) break;
+    // Newton-Kleinman converges quadratically: a step that gains less than a factor of 4
+    // has reached the round-off floor, and further steps only cost time.
+    const bool at_floor = candidate_residual.merit() > 0.25 * residual.merit();
+    P = candidate;
+    residual = std::move(candidate_residual);
+    ++result.refinement_steps;
+    if (at_floor) break;
+  }
+
+  // A - B F = D (A~ - G~ P~) D^-1: the poles are those of the balanced closed loop.
+  const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
+  if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
+  const LyapunovSolver closed_loop_solver = make_lyapunov_solver(closed_loop);
+  result.closed_loop_poles = closed_loop_solver.eigenvalues();
+  const double max_real_part = result.closed_loop_poles.real().maxCoeff();
+  if (converged && !(max_real_part < 0.0)) {
+    throw_no_stabilizing_solution("the closed loop A - B F has a pole with real part " +
+                                  detail::to_text(max_real_part));
+  }
+  if (options.estimate_condition && max_real_part < 0.0) {
+    const double sep_inverse = closed_loop_solver.inverse_operator_norm_estimate();
+    const double p_norm = norm_or_one(P.norm());
+    result.condition_estimate =
+        sep_inverse * (Q.norm() + 2.0 * A.norm() * p_norm + G.norm() * p_norm * p_norm) / p_norm;
+    const double rounding = static_cast<double>(n + 4) * kEpsilon * residual.scale;
+    result.forward_error_estimate = sep_inverse * (residual.matrix.norm() + rounding) / p_norm;
+  }
+  result.info = solution.info;
+
+  // Back to the caller's coordinates.
+  result.P = d_inverse.asDiagonal() * P * d_inverse.asDiagonal();
+  Matrix BtP = data.Bt * result.P;
+  if (N != nullptr) BtP += data.Nt;
+  result.gain = data.cholesky.matrixU().solve(BtP);
+  result.relative_residual = residual.relative;
+  return result;
+}
+
+}  // namespace
+
+const char* to_string(CareMethod method) noexcept {
+  switch (method) {
+    case CareMethod::Schur:
+      return "schur";
+    case CareMethod::SignFunction:
+      return "sign-function";
+  }
+  return "unknown";
+}
+
+std::string CareResult::report() const {
+  std::ostringstream line;
+  line.precision(3);
+  line << "CARE " << to_string(method) << ": " << to_string(info) << ", relative residual "
+       << relative_residual << ", " << iterations << " iterations, " << refinement_steps
+       << " Newton steps, condition ~ " << condition_estimate << ", forward error ~ "
+       << forward_error_estimate;
+  return line.str();
+}
+
+CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                      const Eigen::Ref<const Eigen::MatrixXd>& B,
+                      const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                      const Eigen::Ref<const Eigen::MatrixXd>& R, const CareOptions& options) {
+  return solve(A, B, Q, R, nullptr, options);
+}
+
+CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                      const Eigen::Ref<const Eigen::MatrixXd>& B,
+                      const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                      const Eigen::Ref<const Eigen::MatrixXd>& R,
+                      const Eigen::Ref<const Eigen::MatrixXd>& N, const CareOptions& options) {
+  const Matrix cross_term = N;
+  return solve(A, B, Q, R, &cross_term, options);
+}
+
+double care_relative_residual(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                              const Eigen::Ref<const Eigen::MatrixXd>& B,
+                              const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                              const Eigen::Ref<const Eigen::MatrixXd>& R,
+                              const Eigen::Ref<const Eigen::MatrixXd>& P) {
+  const RiccatiData data = prepare(A, B, Q, R, nullptr);
+  require(P.rows() == A.rows() && P.cols() == A.rows(),
+          "care_relative_residual: P must be " + size_text(A) + ", got " + size_text(P));
+  return riccati_residual(data.A, data.Bt, data.Q, P, Eigen::VectorXd::Ones(A.rows())).relative;
+}
+
+}  // namespace beamlqr::control

@@ -1,0 +1,100 @@
+#include "beamlqr/fem/loads.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "beamlqr/core/error.hpp"
+#include "beamlqr/fem/hermite_element.hpp"
+
+namespace beamlqr::fem {
+namespace {
+
+std::string position_text(double x) {
+  std::ostringstream text;
+  text.precision(17);
+  text << x;
+  return text.str();
+}
+
+// The element holding x (the left one of two at an interior node is never chosen: a node
+// x_i belongs to element i, so that xi = 0 there exactly) and its local coordinate.
+struct ElementPoint {
+  int element;
+  double xi;
+};
+
+ElementPoint locate(const BeamModel& model, double x) {
+  const int elements = model.parameters().elements;
+  const double h = model.parameters().element_length();
+  int element = static_cast<int>(std::floor(x / h));
+  element = std::clamp(element, 0, elements - 1);
+  // floor(x / h) can be one off from the node positions' own rounding: correct it.
+  if (element + 1 < elements && x >= model.node_position(element + 1)) ++element;
+  if (element > 0 && x < model.node_position(element)) --element;
+  const double left = model.node_position(element);
+  const double right = model.node_position(element + 1);
+  const double xi = std::clamp((x - left) / (right - left), 0.0, 1.0);
+  return {element, xi};
+}
+
+// Shape-function weights of w(x) on the free DOFs (removed DOFs are dropped).
+void add_deflection_row(const BeamModel& model, double x, Eigen::Ref<Eigen::VectorXd> row) {
+  const ElementPoint point = locate(model, x);
+  const Eigen::Vector4d shape =
+      hermite_shape_functions(point.xi, model.parameters().element_length());
+  for (int local = 0; local < 4; ++local) {
+    const int free = model.free_index(2 * point.element + local);
+    if (free >= 0) row(free) += shape(local);
+  }
+}
+
+void require_on_beam(const BeamModel& model, double x, const char* function) {
+  require(std::isfinite(x) && x >= 0.0 && x <= model.parameters().length,
+          std::string(function) + ": position must be in [0, L] = [0, " +
+              position_text(model.parameters().length) + "] m, got " + position_text(x));
+}
+
+}  // namespace
+
+Eigen::MatrixXd distributed_actuator_matrix(const BeamModel& model) {
+  return Eigen::MatrixXd::Identity(model.free_dofs(), model.free_dofs());
+}
+
+Eigen::MatrixXd point_force_matrix(const BeamModel& model, const std::vector<double>& positions_m) {
+  const EndSupports supports = end_supports(model.boundary_condition());
+  const double length = model.parameters().length;
+  Eigen::MatrixXd loads =
+      Eigen::MatrixXd::Zero(model.free_dofs(), static_cast<Eigen::Index>(positions_m.size()));
+  for (std::size_t j = 0; j < positions_m.size(); ++j) {
+    const double x = positions_m[j];
+    require_on_beam(model, x, "point_force_matrix");
+    const bool held = (x == 0.0 && end_constraints(supports.left).deflection) ||
+                      (x == length && end_constraints(supports.right).deflection);
+    require(!held, "point_force_matrix: position " + position_text(x) +
+                       " m is a supported end of the " + to_string(model.boundary_condition()) +
+                       " beam (the force would go into the support)");
+    add_deflection_row(model, x, loads.col(static_cast<Eigen::Index>(j)));
+  }
+  return loads;
+}
+
+Eigen::VectorXd interpolate_deflection(const BeamModel& model,
+                                       const Eigen::Ref<const Eigen::VectorXd>& dofs,
+                                       const std::vector<double>& positions_m) {
+  require(dofs.size() == model.free_dofs(),
+          "interpolate_deflection: expected " + std::to_string(model.free_dofs()) +
+              " free DOF values, got " + std::to_string(dofs.size()));
+  Eigen::VectorXd deflection(static_cast<Eigen::Index>(positions_m.size()));
+  Eigen::VectorXd row(model.free_dofs());
+  for (std::size_t j = 0; j < positions_m.size(); ++j) {
+    require_on_beam(model, positions_m[j], "interpolate_deflection");
+    row.setZero();
+    add_deflection_row(model, positions_m[j], row);
+    deflection(static_cast<Eigen::Index>(j)) = row.dot(dofs);
+  }
+  return deflection;
+}
+
+}  // namespace beamlqr::fem

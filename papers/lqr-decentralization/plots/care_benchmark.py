@@ -1,0 +1,118 @@
+"""Riccati solver benchmark: time and relative residual vs element count.
+
+Usage: /usr/bin/python3 care_benchmark.py DATA_DIR FIGURES_DIR
+
+Reads DATA_DIR/care_benchmark.json, the Google Benchmark JSON written by
+`bench_care --benchmark_out=DATA_DIR/care_benchmark.json --benchmark_out_format=json`, and
+writes care_benchmark_time.{png,svg} (process CPU time vs elements, log-log, every method) and
+care_benchmark_residual.{png,svg} (relative CARE residual vs elements) into FIGURES_DIR.
+"""
+import json
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+SCENARIOS = {0: "distributed actuators (Sec. 3.4.1)", 1: "point forces (Sec. 3.4.2)"}
+LABELS = {
+    "CareSchur": "solve_care, Schur (default)",
+    "CareSchurNoCondition": "solve_care, Schur, no condition estimate",
+    "CareSignFunction": "solve_care, sign function",
+    "CareSignFunctionNoCondition": "solve_care, sign function, no condition estimate",
+    "SlicotSB02OD": "SLICOT SB02OD",
+    "SlicotSB02MD": "SLICOT SB02MD (SCAL='G')",
+    "DenseProduct": "one (2n)x(2n) product (floor)",
+}
+STYLES = {
+    "CareSchur": ("tab:blue", "o", "-"),
+    "CareSchurNoCondition": ("tab:blue", "o", ":"),
+    "CareSignFunction": ("tab:orange", "s", "-"),
+    "CareSignFunctionNoCondition": ("tab:orange", "s", ":"),
+    "SlicotSB02OD": ("tab:red", "^", "-"),
+    "SlicotSB02MD": ("tab:purple", "v", "-"),
+    "DenseProduct": ("tab:gray", "x", "--"),
+}
+UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def load(path):
+    """{(method, scenario): [(elements, seconds, residual), ...]} from the benchmark JSON."""
+    with open(path, encoding="utf-8") as stream:
+        report = json.load(stream)
+    series = {}
+    for entry in report["benchmarks"]:
+        if entry.get("run_type", "iteration") != "iteration" or "elements" not in entry:
+            continue
+        method = entry["name"].split("/")[0]
+        scenario = int(entry["name"].split("scenario:")[1].split("/")[0])
+        # Process CPU time (all threads): robust to other load on a shared machine, unlike
+        # wall time; every method runs its dense kernels in the same OpenBLAS.
+        seconds = entry["cpu_time"] * UNIT_SECONDS[entry["time_unit"]]
+        # SLICOT rows carry INFO; a failed solve (INFO != 0) has no residual to draw.
+        failed = entry.get("info", 0) != 0
+        residual = float("nan") if failed else entry.get("relative_residual", float("nan"))
+        series.setdefault((method, scenario), []).append(
+            (int(entry["elements"]), seconds, residual, failed))
+    for points in series.values():
+        points.sort()
+    return series
+
+
+def plot(series, figures, quantity):
+    scenarios = sorted({scenario for _, scenario in series})
+    figure, axes = plt.subplots(1, len(scenarios), figsize=(6.2 * len(scenarios), 4.8),
+                                squeeze=False)
+    for axis, scenario in zip(axes[0], scenarios):
+        for method in LABELS:
+            points = series.get((method, scenario))
+            if not points:
+                continue
+            if quantity == "residual" and method == "DenseProduct":
+                continue
+            if quantity == "residual" and method.endswith("NoCondition"):
+                continue  # same solution as the method with the estimate
+            color, marker, line = STYLES[method]
+            x = [p[0] for p in points]
+            y = [p[1] if quantity == "time" else p[2] for p in points]
+            axis.plot(x, y, color=color, marker=marker, linestyle=line, label=LABELS[method])
+            failures = [p[0] for p in points if p[3]]
+            if quantity == "residual" and failures:
+                axis.plot(failures, [1.0] * len(failures), color=color, marker="X",
+                          linestyle="none", markersize=10,
+                          label=LABELS[method] + ": failed (INFO != 0), drawn at 1")
+        axis.set_xscale("log")
+        axis.set_yscale("log")
+        axis.set_xlabel("finite elements $N_e$ (states $4N_e - 4$)")
+        if quantity == "time":
+            axis.set_ylabel("process CPU time per solve (s, all threads)")
+        else:
+            axis.set_ylabel(r"relative residual $\|\mathcal{R}(P)\|_F / "
+                            r"(\|Q\|_F + 2\|A^TP\|_F + \|PGP\|_F)$")
+            axis.axhline(1e-14, color="black", linewidth=0.8, linestyle="--",
+                         label="target $10^{-14}$")
+        axis.set_title(SCENARIOS.get(scenario, f"scenario {scenario}"))
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend(fontsize=8)
+    figure.tight_layout()
+    for suffix in ("png", "svg"):
+        figure.savefig(figures / f"care_benchmark_{quantity}.{suffix}", dpi=150)
+    plt.close(figure)
+
+
+def main(argv):
+    if len(argv) != 3:
+        sys.stderr.write("usage: care_benchmark.py DATA_DIR FIGURES_DIR\n")
+        return 2
+    data, figures = pathlib.Path(argv[1]), pathlib.Path(argv[2])
+    series = load(data / "care_benchmark.json")
+    figures.mkdir(parents=True, exist_ok=True)
+    plot(series, figures, "time")
+    plot(series, figures, "residual")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

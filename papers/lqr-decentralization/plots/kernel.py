@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""Figures of the `beamlqr kernel` study (seed paper Section 2, Figure 2).
+
+Usage: /usr/bin/python3 kernel.py DATA_DIR FIGURES_DIR
+
+Reads DATA_DIR/summary.json, DATA_DIR/metrics.csv and the DATA_DIR/profiles_x0_*.csv files
+written by `beamlqr kernel --out DATA_DIR`, and writes PNG + SVG (prefix `kernel`, or
+`kernel_energy` for a study run with --cost energy):
+  kernel_figure2          the paper's kernel K(x0, xi) (eq. 30), one panel per x0, one
+                          curve per N_tr (the reproduction of Figure 2);
+  kernel_velocity_position  top: the exact velocity kernel K_v; bottom: the regular part of
+                          the exact position kernel (K_p itself for the state cost) with its
+                          limit c G (G/2 for the state cost) overlaid;
+  kernel_regular          the regular part K_v - w_inf D_N of the velocity kernel, with c G.
+"""
+import csv
+import json
+import math
+import pathlib
+import sys
+
+import matplotlib.pyplot as plt
+
+from plot_common import read_columns, save
+
+
+def save_tight(fig, figures, name):
+    save(fig, figures, name, bbox_inches="tight")
+
+
+def read_metrics(path):
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def green_coefficient(metrics, kernel):
+    for row in metrics:
+        if row["kernel"] == kernel:
+            return float(row["green_coefficient"])
+    raise KeyError(kernel)
+
+
+def coefficient_label(c):
+    named = {0.5: "G/2", -0.125: "−G/8"}
+    return named.get(c, f"{c:.4g} G")
+
+
+def colours(count):
+    cmap = plt.get_cmap("viridis")
+    return [cmap(0.85 * i / max(count - 1, 1)) for i in range(count)]
+
+
+def on_top(index, count):
+    """z-order that draws the small N_tr (wide, low) curves over the tall large-N_tr ones."""
+    return 2 + count - index
+
+
+def tidy(ax):
+    ax.set_xlim(0, 1)
+    ax.grid(alpha=0.3)
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit("usage: kernel.py DATA_DIR FIGURES_DIR")
+    data = pathlib.Path(sys.argv[1])
+    figures = pathlib.Path(sys.argv[2])
+    figures.mkdir(parents=True, exist_ok=True)
+    summary = json.loads((data / "summary.json").read_text())
+    metrics = read_metrics(data / "metrics.csv")
+    ntrs = summary["ntr"]
+    x0s = summary["x0"]
+    cost = summary["cost"]
+    prefix = "kernel" if cost == "state" else f"kernel_{cost}"
+    profiles = [read_columns(data / name) for name in summary["profile_files"]]
+    palette = colours(len(ntrs))
+    width = 4.2 * len(x0s)
+
+    # Figure 2 reproduction: the paper's kernel.
+    fig, axes = plt.subplots(1, len(x0s), figsize=(width, 3.6), squeeze=False,
+                             gridspec_kw={"wspace": 0.3})
+    for ax, x0, columns in zip(axes[0], x0s, profiles):
+        for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
+            ax.plot(columns["xi"], columns[f"paper_N{ntr}"], color=colour, lw=1.0,
+                    zorder=on_top(i, len(ntrs)), label=f"$N_{{tr}}$ = {ntr}")
+        ax.axvline(x0, color="0.6", lw=0.6, ls=":")
+        ax.set_title(f"$x_0$ = {x0:.4g}", pad=12)
+        ax.set_xlabel(r"$\xi$ (normalised position, L = 1)")
+        tidy(ax)
+    axes[0][0].set_ylabel(r"$K(x_0, \xi)$ (per unit length$^2$)")
+    axes[0][-1].legend(loc="upper right")
+    fig.suptitle("Paper's feedback kernel, eq. 30 (normalised clamped-clamped beam)", y=1.02)
+    save_tight(fig, figures, f"{prefix}_figure2")
+
+    # Exact velocity kernel versus exact position kernel (regular part) with its limit c G.
+    c_position = green_coefficient(metrics, "position")
+    fig, axes = plt.subplots(2, len(x0s), figsize=(width, 6.4), squeeze=False,
+                             gridspec_kw={"wspace": 0.3, "hspace": 0.25})
+    for j, (x0, columns) in enumerate(zip(x0s, profiles)):
+        top, bottom = axes[0][j], axes[1][j]
+        for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
+            top.plot(columns["xi"], columns[f"velocity_N{ntr}"], color=colour, lw=1.0,
+                     zorder=on_top(i, len(ntrs)), label=f"$N_{{tr}}$ = {ntr}")
+            bottom.plot(columns["xi"], columns[f"position_regular_N{ntr}"], color=colour,
+                        lw=1.1, zorder=on_top(i, len(ntrs)))
+        limit = [c_position * g for g in columns["green"]]
+        bottom.plot(columns["xi"], limit, color="crimson", lw=1.6, ls="--", zorder=20,
+                    label=coefficient_label(c_position))
+        top.set_title(f"$x_0$ = {x0:.4g}", pad=12)
+        for ax in (top, bottom):
+            ax.axvline(x0, color="0.6", lw=0.6, ls=":")
+            tidy(ax)
+        bottom.set_xlabel(r"$\xi$ (normalised position, L = 1)")
+    axes[0][0].set_ylabel(r"velocity kernel $K_v(x_0, \xi)$")
+    position_label = (r"position kernel $K_p(x_0, \xi)$" if cost == "state"
+                      else r"$K_p - \frac{1}{2} D_N$ (regular part)")
+    axes[1][0].set_ylabel(position_label)
+    axes[0][-1].legend(loc="upper right")
+    axes[1][-1].legend(loc="best")
+    fig.suptitle(f"Exact LQR kernels, {cost} cost: $u = -K_p w - K_v w_t$", y=1.01)
+    save_tight(fig, figures, f"{prefix}_velocity_position")
+
+    # Regular part of the velocity kernel (K_v = w_inf delta + K_reg).
+    c_velocity = green_coefficient(metrics, "velocity")
+    fig, axes = plt.subplots(1, len(x0s), figsize=(width, 3.6), squeeze=False,
+                             gridspec_kw={"wspace": 0.3})
+    for ax, x0, columns in zip(axes[0], x0s, profiles):
+        for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
+            ax.plot(columns["xi"], columns[f"velocity_regular_N{ntr}"], color=colour, lw=1.1,
+                    zorder=on_top(i, len(ntrs)), label=f"$N_{{tr}}$ = {ntr}")
+        ax.plot(columns["xi"], [c_velocity * g for g in columns["green"]], color="crimson",
+                lw=1.6, ls="--", zorder=20, label=coefficient_label(c_velocity))
+        ax.axvline(x0, color="0.6", lw=0.6, ls=":")
+        ax.set_title(f"$x_0$ = {x0:.4g}", pad=12)
+        ax.set_xlabel(r"$\xi$ (normalised position, L = 1)")
+        tidy(ax)
+    axes[0][0].set_ylabel(r"$K_v - w_\infty D_N$ (regular part)")
+    axes[0][-1].legend(loc="best")
+    fig.suptitle(f"Regular part of the velocity kernel, {cost} cost", y=1.02)
+    save_tight(fig, figures, f"{prefix}_regular")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,297 @@
+// solve_care: closed forms (scalar, double integrator, the decoupled modal 2x2 problem),
+// invariants on the finite element beam, the iteration-limit status and every error path.
+#include "beamlqr/control/care.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "beamlqr/studies/lqr_scenario.hpp"
+
+namespace {
+
+using beamlqr::NumericalError;
+using beamlqr::control::CareMethod;
+using beamlqr::control::CareOptions;
+using beamlqr::control::CareResult;
+using beamlqr::control::solve_care;
+using Eigen::MatrixXd;
+
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+// Well-conditioned closed forms (condition ~ 1): a few dozen roundings in the
+// factorizations, the refinement and the closed form itself.
+constexpr double kClosedFormTolerance = 64 * kEpsilon;
+
+MatrixXd scalar(double value) { return MatrixXd::Constant(1, 1, value); }
+
+CareOptions with_method(CareMethod method) {
+  CareOptions options;
+  options.method = method;
+  return options;
+}
+
+double relative_difference(const MatrixXd& computed, const MatrixXd& exact) {
+  return (computed - exact).norm() / exact.norm();
+}
+
+}  // namespace
+
+TEST_CASE("scalar CARE matches the closed form", "[care]") {
+  // 2 a p - (b^2/r) p^2 + q = 0: p = q / (sqrt(a^2 + g q) - a) for a < 0 and
+  // p = (a + sqrt(a^2 + g q)) / g for a >= 0 (g = b^2/r), the forms that do not cancel.
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const double a = GENERATE(-3.0, -1e-3, 0.0, 0.5, 40.0);
+  const double b = 2.0, q = 3.0, r = 0.7;
+  const double g = b * b / r;
+  const double root = std::sqrt(a * a + g * q);
+  const double p = a < 0.0 ? q / (root - a) : (a + root) / g;
+  const CareResult result =
+      solve_care(scalar(a), scalar(b), scalar(q), scalar(r), with_method(method));
+  CAPTURE(a, to_string(method), result.report());
+  CHECK(result.info == beamlqr::ComputationInfo::Success);
+  CHECK(std::abs(result.P(0, 0) - p) <= kClosedFormTolerance * p);
+  CHECK(std::abs(result.gain(0, 0) - b * p / r) <= kClosedFormTolerance * b * p / r);
+  // Closed loop a - g p = -sqrt(a^2 + g q).
+  CHECK(std::abs(result.closed_loop_poles(0).real() + root) <= kClosedFormTolerance * root);
+  CHECK(result.relative_residual <= kClosedFormTolerance);
+}
+
+TEST_CASE("double integrator: gain [1, sqrt 3]", "[care]") {
+  // x'' = u, Q = I, R = 1: P = [sqrt3, 1; 1, sqrt3], F = [1, sqrt3] (Drake's test case).
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  const CareResult result =
+      solve_care(A, B, MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1), with_method(method));
+  const double sqrt3 = std::sqrt(3.0);
+  MatrixXd P(2, 2), F(1, 2);
+  P << sqrt3, 1, 1, sqrt3;
+  F << 1, sqrt3;
+  CAPTURE(to_string(method), result.report());
+  CHECK(relative_difference(result.P, P) <= kClosedFormTolerance);
+  CHECK(relative_difference(result.gain, F) <= kClosedFormTolerance);
+  CHECK(result.closed_loop_poles.real().maxCoeff() < 0.0);
+}
+
+TEST_CASE("decoupled modal 2x2 problem matches the kernel closed form", "[care]") {
+  // A = [0, 1; -gamma, 0], B = [0; 1], Q = I, R = 1 (one normalised mode, omega^2 = gamma):
+  // p12 = sqrt(gamma^2 + 1) - gamma = 1 / (sqrt(gamma^2 + 1) + gamma), p22 = sqrt(1 + 2 p12),
+  // p11 = p22 (gamma + p12), from the (1,1), (2,2) and (1,2) entries of the equation.
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const double gamma = GENERATE(1e-3, 1.0, 22.4, 1e3, 1e6);
+  MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, -gamma, 0;
+  B << 0, 1;
+  const double p12 = 1.0 / (std::hypot(gamma, 1.0) + gamma);
+  const double p22 = std::sqrt(1.0 + 2.0 * p12);
+  const double p11 = p22 * (gamma + p12);
+  const CareResult result =
+      solve_care(A, B, MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1), with_method(method));
+  CAPTURE(gamma, to_string(method), result.report());
+  // Entry-wise, against sqrt(p_ii p_jj) >= |p_ij| (P >= 0): the scale that the diagonal
+  // balancing leaves invariant, so the bound holds for every gamma (p12 itself is
+  // O(1/gamma) below it and is not resolved to full relative precision for large gamma).
+  CHECK(std::abs(result.P(0, 0) - p11) <= kClosedFormTolerance * p11);
+  CHECK(std::abs(result.P(1, 1) - p22) <= kClosedFormTolerance * p22);
+  CHECK(std::abs(result.P(0, 1) - p12) <= kClosedFormTolerance * std::sqrt(p11 * p22));
+  CHECK(result.relative_residual <= kClosedFormTolerance);
+}
+
+TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][beam]") {
+  const beamlqr::studies::LqrScenario scenario =
+      GENERATE(beamlqr::studies::LqrScenario::Distributed, beamlqr::studies::LqrScenario::Point);
+  const int elements = GENERATE(3, 5, 10);
+  beamlqr::fem::BeamParameters parameters;
+  parameters.elements = elements;
+  const beamlqr::studies::LqrProblem problem =
+      beamlqr::studies::make_lqr_problem(scenario, parameters);
+  const Eigen::Index n = problem.A.rows();
+  CareResult results[2];
+  int k = 0;
+  for (const CareMethod method : {CareMethod::Schur, CareMethod::SignFunction}) {
+    CareResult& result = results[k++];
+    result = solve_care(problem.A, problem.B, problem.Q, problem.R, with_method(method));
+    CAPTURE(to_string(scenario), elements, to_string(method), result.report());
+    CHECK(result.info == beamlqr::ComputationInfo::Success);
+    CHECK(result.method == method);
+    CHECK(result.P == result.P.transpose());
+    // Backward error at round-off: the residual of a backward stable solution is a modest
+    // multiple of n eps (Newton-Kleinman refines until it stops decreasing).
+    CHECK(result.relative_residual / kEpsilon <= static_cast<double>(n));
+    // P >= 0: its smallest eigenvalue is non-negative up to the forward error.
+    const double p_min = Eigen::SelfAdjointEigenSolver<MatrixXd>(result.P).eigenvalues()(0);
+    CHECK(p_min >= -result.forward_error_estimate * result.P.norm());
+    CHECK(result.closed_loop_poles.size() == n);
+    CHECK(result.closed_loop_poles.real().maxCoeff() < 0.0);
+    // The gain is R^-1 B^T P.
+    const MatrixXd gain = problem.R.llt().solve(problem.B.transpose() * result.P);
+    CHECK((result.gain - gain).norm() <= 8 * static_cast<double>(n) * kEpsilon * gain.norm());
+    CHECK(std::isfinite(result.condition_estimate));
+    CHECK(result.condition_estimate >= 1.0);
+    CHECK(result.forward_error_estimate > 0.0);
+  }
+  // Two independent methods agree within their combined forward-error estimates (the
+  // estimates are first order; a factor 10 covers their looseness).
+  const double difference = (results[0].P - results[1].P).norm() / results[1].P.norm();
+  CHECK(difference <= 10 * (results[0].forward_error_estimate + results[1].forward_error_estimate));
+}
+
+TEST_CASE("CARE without balancing still solves a well-scaled problem", "[care]") {
+  MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, -2, -0.5;
+  B << 0, 1;
+  CareOptions options;
+  options.balance = false;
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  options.method = method;
+  const CareResult result =
+      solve_care(A, B, MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1), options);
+  CHECK(result.relative_residual <= kClosedFormTolerance);
+}
+
+TEST_CASE("CARE with a cross term equals the completed-square problem", "[care]") {
+  // x^T Q x + 2 x^T N u + u^T R u with u = v - R^-1 N^T x: A - B R^-1 N^T, Q - N R^-1 N^T.
+  MatrixXd A(2, 2), B(2, 1), N(2, 1), Q(2, 2);
+  A << 0, 1, -3, -0.2;
+  B << 0, 1;
+  N << 0.3, 0.1;
+  Q << 2, 0.2, 0.2, 1;
+  const MatrixXd R = scalar(0.5);
+  const CareResult with_cross = solve_care(A, B, Q, R, N, CareOptions{});
+  const MatrixXd A_completed = A - B * R.inverse() * N.transpose();
+  const MatrixXd Q_completed = Q - N * R.inverse() * N.transpose();
+  const CareResult completed = solve_care(A_completed, B, Q_completed, R);
+  CHECK(relative_difference(with_cross.P, completed.P) <= kClosedFormTolerance);
+  const MatrixXd gain = R.inverse() * (B.transpose() * with_cross.P + N.transpose());
+  CHECK(relative_difference(with_cross.gain, gain) <= kClosedFormTolerance);
+}
+
+TEST_CASE("sign-function iteration limit is a status, not an exception", "[care]") {
+  beamlqr::fem::BeamParameters parameters;
+  parameters.elements = 5;
+  const beamlqr::studies::LqrProblem problem =
+      beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed, parameters);
+  CareOptions options;
+  options.method = CareMethod::SignFunction;
+  options.max_iterations = 2;
+  const CareResult result = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
+  CHECK(result.info == beamlqr::ComputationInfo::NoConvergence);
+  CHECK(result.iterations == 2);
+  CHECK(result.refinement_steps == 0);
+  CHECK(result.report().find("no-convergence") != std::string::npos);
+}
+
+TEST_CASE("CARE on a stable system with a lightly damped, unweighted mode", "[care]") {
+  // A stable, Q = 0 on the second mode: P exists (no false "not stabilizable").
+  MatrixXd A = MatrixXd::Zero(4, 4);
+  A(0, 1) = 1;
+  A(1, 0) = -400;
+  A(1, 1) = -2e-3;
+  A(2, 3) = 1;
+  A(3, 2) = -1.2e10;
+  A(3, 3) = -2 * 5e-5 * std::sqrt(1.2e10);
+  MatrixXd B = MatrixXd::Zero(4, 1);
+  B(1, 0) = 1e6;
+  B(3, 0) = 1e6;
+  MatrixXd Q = MatrixXd::Zero(4, 4);
+  Q(0, 0) = 1;
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareResult result = solve_care(A, B, Q, scalar(0.01), with_method(method));
+  CAPTURE(to_string(method), result.report());
+  CHECK(result.closed_loop_poles.real().maxCoeff() < 0.0);
+  CHECK(result.relative_residual <= 4 * 4 * kEpsilon);
+}
+
+TEST_CASE("solve_care rejects bad input, naming the problem", "[care][errors]") {
+  const MatrixXd A = -MatrixXd::Identity(2, 2);
+  const MatrixXd B = MatrixXd::Ones(2, 1);
+  const MatrixXd Q = MatrixXd::Identity(2, 2);
+  const MatrixXd R = scalar(1.0);
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(solve_care(MatrixXd::Ones(2, 3), B, Q, R), Contains("A must be square"));
+  CHECK_THROWS_WITH(solve_care(MatrixXd(0, 0), MatrixXd(0, 1), MatrixXd(0, 0), R),
+                    Contains("A must be square and non-empty"));
+  CHECK_THROWS_WITH(solve_care(A, MatrixXd::Ones(3, 1), Q, R), Contains("B must have 2 rows"));
+  CHECK_THROWS_WITH(solve_care(A, MatrixXd(2, 0), Q, MatrixXd(0, 0)),
+                    Contains("at least one column"));
+  CHECK_THROWS_WITH(solve_care(A, B, MatrixXd::Identity(3, 3), R), Contains("Q must be 2 x 2"));
+  CHECK_THROWS_WITH(solve_care(A, B, Q, MatrixXd::Identity(2, 2)), Contains("R must be 1 x 1"));
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, MatrixXd::Ones(1, 1), CareOptions{}),
+                    Contains("N must be 2 x 1"));
+  MatrixXd not_finite = A;
+  not_finite(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(solve_care(not_finite, B, Q, R), Contains("A has non-finite"));
+  CHECK_THROWS_WITH(solve_care(A, MatrixXd::Constant(2, 1, INFINITY), Q, R),
+                    Contains("B has non-finite"));
+  CHECK_THROWS_WITH(solve_care(A, B, not_finite, R), Contains("Q has non-finite"));
+  CHECK_THROWS_WITH(solve_care(A, B, Q, scalar(NAN)), Contains("R has non-finite"));
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, MatrixXd::Constant(2, 1, NAN), CareOptions{}),
+                    Contains("N has non-finite"));
+  MatrixXd asymmetric = Q;
+  asymmetric(0, 1) = 0.5;
+  CHECK_THROWS_WITH(solve_care(A, B, asymmetric, R), Contains("Q is not symmetric"));
+  MatrixXd R2(2, 2);
+  R2 << 1, 0.5, 0, 1;
+  CHECK_THROWS_WITH(solve_care(A, MatrixXd::Ones(2, 2), Q, R2), Contains("R is not symmetric"));
+  CHECK_THROWS_WITH(solve_care(A, B, Q, scalar(-1.0)), Contains("R is not positive definite"));
+  CHECK_THROWS_WITH(solve_care(A, B, Q, scalar(0.0)), Contains("R is not positive definite"));
+  MatrixXd indefinite(2, 2);
+  indefinite << 1, 0, 0, -1e-3;
+  CHECK_THROWS_WITH(solve_care(A, B, indefinite, R), Contains("Q is not positive semidefinite"));
+  // [Q, N; N^T, R] indefinite although Q and R are definite.
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, MatrixXd::Constant(2, 1, 2.0), CareOptions{}),
+                    Contains("Q - N R^-1 N^T is not positive semidefinite"));
+  CareOptions options;
+  options.max_iterations = 0;
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, options), Contains("max_iterations"));
+  options = CareOptions{};
+  options.max_refinement_steps = -1;
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, options), Contains("max_refinement_steps"));
+  options = CareOptions{};
+  options.refinement_target = -1.0;
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, options), Contains("refinement_target"));
+  CHECK_THROWS_AS(solve_care(A, B, indefinite, R), std::invalid_argument);
+}
+
+TEST_CASE("solve_care reports a missing stabilizing solution", "[care][errors]") {
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  using Catch::Matchers::Contains;
+  // Unstable and uncontrollable: Hamiltonian eigenvalues +-1 but the +1 mode cannot move.
+  {
+    MatrixXd A(2, 2), B(2, 1);
+    A << 1, 0, 0, -1;
+    B << 0, 1;
+    CHECK_THROWS_AS(solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0), with_method(method)),
+                    NumericalError);
+  }
+  // Undamped oscillator that no input reaches: Hamiltonian eigenvalues at +-i.
+  {
+    MatrixXd A(2, 2);
+    A << 0, 1, -1, 0;
+    CHECK_THROWS_WITH(solve_care(A, MatrixXd::Zero(2, 1), MatrixXd::Identity(2, 2), scalar(1.0),
+                                 with_method(method)),
+                      Contains("no stabilizing solution"));
+  }
+  // Undamped oscillator with Q = 0: P = 0 solves the equation but does not stabilize.
+  {
+    MatrixXd A(2, 2), B(2, 1);
+    A << 0, 1, -1, 0;
+    B << 0, 1;
+    CHECK_THROWS_AS(solve_care(A, B, MatrixXd::Zero(2, 2), scalar(1.0), with_method(method)),
+                    NumericalError);
+  }
+}
+
+TEST_CASE("care_relative_residual is zero for the exact scalar solution", "[care]") {
+  // a = 0, b = 1, q = 4, r = 1: p = 2 exactly.
+  CHECK(beamlqr::control::care_relative_residual(scalar(0.0), scalar(1.0), scalar(4.0), scalar(1.0),
+                                                 scalar(2.0)) == 0.0);
+  // p = 1 leaves residual -1 + 4 = 3 against a scale 4 + 0 + 1.
+  CHECK(beamlqr::control::care_relative_residual(scalar(0.0), scalar(1.0), scalar(4.0), scalar(1.0),
+                                                 scalar(1.0)) ==
+        Approx(3.0 / 5.0).epsilon(4 * kEpsilon));
+  CHECK_THROWS_AS(beamlqr::control::care_relative_residual(scalar(0.0), scalar(1.0), scalar(4.0),
+                                                           scalar(1.0), MatrixXd::Ones(2, 2)),
+                  std::invalid_argument);
+}
