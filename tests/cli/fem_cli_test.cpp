@@ -9,6 +9,8 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
+using beamlqr::test::check_rejected;
+using beamlqr::test::check_unwritable_out_rejected;
 using beamlqr::test::fresh_temp_dir;
 using beamlqr::test::line_count;
 using beamlqr::test::run_beamlqr;
@@ -72,12 +74,7 @@ TEST_CASE("beamlqr fem rejects bad input with one line, status 2 and no files", 
         "fem --modes 1,2", "fem --convergence 0,5", "fem --convergence 5,3000",
         "fem --convergence ''", "fem --convergence-modes 0", "fem --convergence 1", "fem --bogus",
         "fem --elements 1", "fem --convergence 2"}) {
-    CAPTURE(args);
-    const auto result = run_beamlqr(args + " --out '" + dir.string() + "'");
-    CHECK(result.status == 2);
-    CHECK(line_count(result.err) == 1);
-    CHECK(result.out.empty());
-    CHECK_FALSE(fs::exists(dir));
+    check_rejected(args, dir);
   }
   const auto missing_out = run_beamlqr("fem");
   CHECK(missing_out.status == 2);
@@ -88,15 +85,7 @@ TEST_CASE("beamlqr fem rejects bad input with one line, status 2 and no files", 
 }
 
 TEST_CASE("beamlqr fem reports an unwritable --out and leaves no files", "[cli]") {
-  const fs::path dir = fresh_temp_dir("fem-unwritable");
-  fs::create_directories(dir);
-  std::ofstream(dir / "file") << "x";
-  const auto result = run_beamlqr("fem --elements 4 --convergence 4 --out '" +
-                                  (dir / "file" / "sub").string() + "'");
-  CHECK(result.status == 2);
-  CHECK(line_count(result.err) == 1);
-  CHECK(result.err.find("cannot create output directory") != std::string::npos);
-  fs::remove_all(dir);
+  check_unwritable_out_rejected("fem --elements 4 --convergence 4", "fem-unwritable");
 }
 
 TEST_CASE("beamlqr fem --help documents the subcommand", "[cli]") {

@@ -9,6 +9,8 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
+using beamlqr::test::check_rejected;
+using beamlqr::test::check_unwritable_out_rejected;
 using beamlqr::test::fresh_temp_dir;
 using beamlqr::test::line_count;
 using beamlqr::test::run_beamlqr;
@@ -71,12 +73,7 @@ TEST_CASE("beamlqr kernel rejects bad input with one line, status 2 and no files
         "kernel --x0 0", "kernel --x0 1", "kernel --x0 1.5", "kernel --x0 0.2,abc",
         "kernel --x0 -0.1", "kernel --grid 2", "kernel --grid abc", "kernel --cost bogus",
         "kernel --ntr 100000 --grid 100001", "kernel --ntr 1000001 --grid 3", "kernel --bogus"}) {
-    CAPTURE(args);
-    const auto result = run_beamlqr(args + " --out '" + dir.string() + "'");
-    CHECK(result.status == 2);
-    CHECK(line_count(result.err) == 1);
-    CHECK(result.out.empty());
-    CHECK_FALSE(fs::exists(dir));
+    check_rejected(args, dir);
   }
   const auto missing_out = run_beamlqr("kernel --ntr 5");
   CHECK(missing_out.status == 2);
@@ -84,18 +81,7 @@ TEST_CASE("beamlqr kernel rejects bad input with one line, status 2 and no files
 }
 
 TEST_CASE("beamlqr kernel reports an unwritable --out and leaves no files", "[cli]") {
-  const fs::path dir = fresh_temp_dir("kernel-unwritable");
-  fs::create_directories(dir);
-  std::ofstream(dir / "file") << "x";
-  const auto result =
-      run_beamlqr("kernel --ntr 5 --grid 11 --out '" + (dir / "file" / "sub").string() + "'");
-  CHECK(result.status == 2);
-  CHECK(line_count(result.err) == 1);
-  int entries = 0;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir))
-    entries += !entry.is_directory();
-  CHECK(entries == 1);  // only the blocking file
-  fs::remove_all(dir);
+  check_unwritable_out_rejected("kernel --ntr 5 --grid 11", "kernel-unwritable");
 }
 
 TEST_CASE("beamlqr kernel --help documents the subcommand", "[cli]") {

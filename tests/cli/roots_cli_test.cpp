@@ -7,6 +7,8 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
+using beamlqr::test::check_rejected;
+using beamlqr::test::check_unwritable_out_rejected;
 using beamlqr::test::fresh_temp_dir;
 using beamlqr::test::line_count;
 using beamlqr::test::run_beamlqr;
@@ -31,23 +33,12 @@ TEST_CASE("beamlqr roots rejects bad input with one line and status 2", "[cli]")
   const fs::path dir = fresh_temp_dir("roots-bad");
   for (const std::string args : {"roots --count 0", "roots --count abc", "roots --count -4",
                                  "roots --count 3 --bogus", "roots", "nonsense"}) {
-    CAPTURE(args);
-    const auto result = run_beamlqr(args + " --out '" + dir.string() + "'");
-    CHECK(result.status == 2);
-    CHECK(line_count(result.err) == 1);
-    CHECK_FALSE(fs::exists(dir));
+    check_rejected(args, dir);
   }
 }
 
 TEST_CASE("beamlqr roots reports an unwritable --out and leaves no files", "[cli]") {
-  const fs::path dir = fresh_temp_dir("roots-unwritable");
-  fs::create_directories(dir);
-  std::ofstream(dir / "file") << "x";
-  const auto result = run_beamlqr("roots --count 3 --out '" + (dir / "file" / "sub").string() + "'");
-  CHECK(result.status == 2);
-  CHECK(line_count(result.err) == 1);
-  CHECK(result.err.find("cannot create output directory") != std::string::npos);
-  fs::remove_all(dir);
+  check_unwritable_out_rejected("roots --count 3", "roots-unwritable");
 }
 
 TEST_CASE("beamlqr roots --help documents the subcommand", "[cli]") {

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +55,34 @@ inline int line_count(const std::string& text) {
   int lines = 0;
   for (char c : text) lines += c == '\n';
   return lines + (!text.empty() && text.back() != '\n');
+}
+
+/// Bad input: `beamlqr <arguments> --out DIR` must exit with status 2, print exactly one
+/// line on stderr and nothing on stdout, and leave no output folder behind.
+inline void check_rejected(const std::string& arguments, const std::filesystem::path& out_dir) {
+  CAPTURE(arguments);
+  const CommandResult result = run_beamlqr(arguments + " --out '" + out_dir.string() + "'");
+  CHECK(result.status == 2);
+  CHECK(line_count(result.err) == 1);
+  CHECK(result.out.empty());
+  CHECK_FALSE(std::filesystem::exists(out_dir));
+}
+
+/// An --out folder below a regular file cannot be created: status 2, one stderr line naming
+/// the problem, and nothing written next to the file.
+inline void check_unwritable_out_rejected(const std::string& arguments, const std::string& tag) {
+  const std::filesystem::path dir = fresh_temp_dir(tag);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "file") << "x";
+  const CommandResult result =
+      run_beamlqr(arguments + " --out '" + (dir / "file" / "sub").string() + "'");
+  CHECK(result.status == 2);
+  CHECK(line_count(result.err) == 1);
+  CHECK(result.err.find("cannot create output directory") != std::string::npos);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+  CHECK(entries == 1);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace beamlqr::test

@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""Builds the report README.md from report.md.in and the studies' outputs.
+
+Usage: /usr/bin/python3 build_report.py DATA_DIR REPORT_TEMPLATE OUTPUT_MD
+
+Every number in a table comes from a study's summary.json or CSV under DATA_DIR (written by
+scripts/run-studies); a placeholder {{name}} in the template is replaced by the table that
+generator `name` makes. An unknown placeholder or a missing input stops the build, and the
+output is written to a temporary name and renamed into place.
+"""
+import csv
+import json
+import os
+import pathlib
+import re
+import sys
+
+DATA = None
+
+
+def summary(study):
+    with open(DATA / study / "summary.json") as handle:
+        return json.load(handle)
+
+
+def rows(study, name):
+    with open(DATA / study / name, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def fmt(value, digits=4):
+    """Compact scientific/decimal text for a table cell."""
+    if isinstance(value, str):
+        value = float(value)
+    if value == 0:
+        return "0"
+    magnitude = abs(value)
+    if 1e-3 <= magnitude < 1e5:
+        return f"{value:.{digits}g}"
+    mantissa, exponent = f"{value:.{digits - 1}e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def table(header, body):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(cells) + " |" for cells in body]
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------- kernel (paper Section 2)
+def kernel_table(study="kernel", x0=0.5):
+    entries = [k for k in summary(study)["kernels"] if abs(k["x0"] - x0) < 1e-12]
+    body = []
+    for k in entries:
+        paper = k["metrics"]["paper"]
+        body.append([str(k["ntr"]), fmt(k["peak_paper"], 6), fmt(k["peak_velocity"], 6),
+                     fmt(abs(k["peak_paper"] - k["peak_velocity"]) / k["peak_velocity"], 2),
+                     fmt(k["fwhm"]), fmt(k["fwhm"] * k["ntr"], 3),
+                     fmt(k["mass_fraction_005"], 3), fmt(k["side_lobe_ratio"], 3),
+                     fmt(k["far_ratio_005"], 3), fmt(paper["regular_max"], 3),
+                     fmt(k["peak_position"], 3), fmt(k["position_green_distance"], 2)])
+    return table(["N_tr", "peak, paper", "peak K_v", "paper vs K_v", "FWHM", "FWHM·N_tr",
+                  "mass within 0.05", "1st side lobe / peak", "far tail / peak",
+                  "max K_reg", "peak K_p", "max ∣K_p − G/2∣"], body)
+
+
+def kernel_table_x0(x0_text):
+    return kernel_table("kernel", float(x0_text))
+
+
+def kernel_energy_table():
+    entries = [k for k in summary("kernel-energy")["kernels"] if abs(k["x0"] - 0.5) < 1e-12]
+    body = []
+    for k in entries:
+        m = k["metrics"]
+        body.append([str(k["ntr"]), fmt(k["peak_paper"], 6), fmt(k["peak_velocity"], 6),
+                     fmt(k["peak_velocity"] / k["peak_paper"], 5), fmt(k["peak_position"], 5),
+                     fmt(m["velocity"]["delta_weight"], 5), fmt(m["position"]["delta_weight"], 5)])
+    return table(["N_tr", "peak, paper", "peak K_v", "K_v / paper", "peak K_p",
+                  "δ weight of K_v", "δ weight of K_p"], body)
+
+
+# ---------------------------------------------------------------- fem (paper Sections 3.1-3.2)
+def fem_frequency_table():
+    freq = rows("fem", "frequencies.csv")
+    picks = [r for r in freq if int(r["mode"]) in (1, 2, 3, 4, 5, 10, 20, 50, len(freq))]
+    return table(["mode", "ω FEM (rad/s)", "ω analytic (rad/s)", "relative error"],
+                 [[r["mode"], fmt(r["omega_fem"], 9), fmt(r["omega_analytic"], 9),
+                   fmt(r["relative_error"], 3)] for r in picks])
+
+
+def fem_validation_table():
+    s = summary("fem")
+    orders = s["convergence_order"]
+    mac = s["mac"]
+    return table(["quantity", "value"], [
+        ["elements", str(s["elements"])],
+        ["fitted convergence order, modes 1–5",
+         ", ".join(fmt(o, 5) for o in orders[:5])],
+        ["meshes in the convergence study", ", ".join(str(e) for e in s["convergence_elements"])],
+        ["lowest MAC, first 10 modes", "1 − " + fmt(1 - min(mac[:10]), 2)],
+    ])
+
+
+# ---------------------------------------------------------------- Riccati benchmark (issue 5)
+def load_benchmark(path):
+    """{(method, scenario, elements): benchmark entry} from Google Benchmark JSON."""
+    with open(path) as handle:
+        runs = json.load(handle)
+    entries = {}
+    for run in runs["benchmarks"]:
+        if run.get("run_type") != "iteration":
+            continue
+        parts = run["name"].split("/")
+        fields = dict(part.split(":") for part in parts[1:] if ":" in part)
+        key = (parts[0], int(fields.get("scenario", 0)), int(fields["elements"]))
+        entries[key] = run
+    return runs["context"], entries
+
+
+def care_benchmark_table(path_text=""):
+    path = pathlib.Path(path_text) if path_text else DATA / "care_benchmark" / "care_benchmark.json"
+    if not path.is_absolute() and path_text:
+        path = pathlib.Path(__file__).parent / path
+    context, entries = load_benchmark(path)
+    ours = sorted({m for (m, _, _) in entries if m.startswith("Care") and "NoCondition" not in m})
+    body = []
+    for scenario, label in ((0, "distributed"), (1, "point")):
+        for elements in sorted({e for (_, sc, e) in entries if sc == scenario}):
+            slicot = entries.get(("SlicotSB02OD", scenario, elements))
+            floor = entries.get(("DenseProduct", scenario, elements))
+            for method in ours:
+                run = entries.get((method, scenario, elements))
+                if run is None:
+                    continue
+                row = [label, str(elements), str(int(run["states"])), method[4:],
+                       fmt(run["cpu_time"], 3) + " " + run["time_unit"],
+                       fmt(run["relative_residual"], 2)]
+                if slicot:
+                    ok = slicot.get("info", 0) == 0 and slicot.get("relative_residual", 1) < 1
+                    row += [fmt(slicot["cpu_time"], 3) + " " + slicot["time_unit"],
+                            fmt(slicot["relative_residual"], 2) if ok else "failed",
+                            fmt(slicot["cpu_time"] / run["cpu_time"], 3) + "×"]
+                else:
+                    row += ["–", "–", "–"]
+                row.append(fmt(run["cpu_time"] / floor["cpu_time"], 3) + "×" if floor else "–")
+                body.append(row)
+    note = (f"\n\nMachine: {context.get('num_cpus')} CPUs at {context.get('mhz_per_cpu')} MHz, "
+            f"load average {', '.join(fmt(x, 2) for x in context.get('load_avg', []))} during the run; "
+            f"times are process CPU time per solve ({context.get('date', '')}).")
+    return table(["scenario", "elements", "states", "method", "time", "relative residual",
+                  "SB02OD time", "SB02OD residual", "SB02OD ÷ ours", "ours ÷ (2n)² GEMM"],
+                 body) + note
+
+
+GENERATORS = {name: fn for name, fn in globals().items()
+              if callable(fn) and (name.endswith("_table") or name.endswith("_table_x0")
+                                   or name.startswith("section_"))}
+
+
+def expand(match):
+    name, _, argument = match.group(1).strip().partition(":")
+    if name not in GENERATORS:
+        raise SystemExit(f"build_report: unknown placeholder '{{{{{match.group(1)}}}}}'")
+    try:
+        return GENERATORS[name](argument) if argument else GENERATORS[name]()
+    except (OSError, KeyError, ValueError) as error:
+        raise SystemExit(f"build_report: '{name}' failed: {error}")
+
+
+def main():
+    global DATA
+    if len(sys.argv) != 4:
+        raise SystemExit("usage: build_report.py DATA_DIR REPORT_TEMPLATE OUTPUT_MD")
+    DATA = pathlib.Path(sys.argv[1])
+    template = pathlib.Path(sys.argv[2]).read_text()
+    report = re.sub(r"\{\{([^}]+)\}\}", expand, template)
+    output = pathlib.Path(sys.argv[3])
+    temporary = output.with_name(f".{output.name}.{os.getpid()}.tmp")
+    temporary.write_text(report)
+    os.replace(temporary, output)
+
+
+if __name__ == "__main__":
+    main()
