@@ -97,6 +97,12 @@ void BM_CareSignFunction(benchmark::State& state) {
 void BM_CareSignFunctionNoCondition(benchmark::State& state) {
   run_solve_care(state, beamlqr::control::CareMethod::SignFunction, false);
 }
+void BM_CareDoubling(benchmark::State& state) {
+  run_solve_care(state, beamlqr::control::CareMethod::Doubling, true);
+}
+void BM_CareDoublingNoCondition(benchmark::State& state) {
+  run_solve_care(state, beamlqr::control::CareMethod::Doubling, false);
+}
 void BM_CareSchur(benchmark::State& state) {
   run_solve_care(state, beamlqr::control::CareMethod::Schur, true);
 }
@@ -198,6 +204,9 @@ void element_counts(benchmark::internal::Benchmark* benchmark) {
 void register_benchmarks() {
   benchmark::RegisterBenchmark("CareSignFunction", BM_CareSignFunction)->Apply(element_counts);
   benchmark::RegisterBenchmark("CareSignFunctionNoCondition", BM_CareSignFunctionNoCondition)
+      ->Apply(element_counts);
+  benchmark::RegisterBenchmark("CareDoubling", BM_CareDoubling)->Apply(element_counts);
+  benchmark::RegisterBenchmark("CareDoublingNoCondition", BM_CareDoublingNoCondition)
       ->Apply(element_counts);
   benchmark::RegisterBenchmark("CareSchur", BM_CareSchur)->Apply(element_counts);
   benchmark::RegisterBenchmark("CareSchurNoCondition", BM_CareSchurNoCondition)

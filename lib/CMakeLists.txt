@@ -58,8 +58,9 @@ beamlqr_add_module(control
 # Problem set-ups and the Section 3.4 control studies shared by the subcommands, tests and
 # benchmarks (composes fem, control, sim and analysis).
 beamlqr_add_module(studies
-  SOURCES src/studies/lqr_scenario.cpp
-  DEPENDS core fem)
+  SOURCES src/studies/lqr_scenario.cpp src/studies/beam_study.cpp src/studies/nodal_gains.cpp
+          src/studies/collocated_controller.cpp src/studies/closed_loop_study.cpp
+  DEPENDS core fem control sim analysis)
 
 beamlqr_add_module(sim
   SOURCES src/sim/linear_propagation.cpp src/sim/control_law.cpp src/sim/ode_integration.cpp

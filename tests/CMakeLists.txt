@@ -40,6 +40,11 @@ beamlqr_add_test_executable(control_tests
           control/lqr_test.cpp
   LIBS beamlqr::control beamlqr::studies Boost::headers quadmath)
 
+beamlqr_add_test_executable(studies_tests
+  SOURCES studies/nodal_gains_test.cpp studies/collocated_controller_test.cpp
+          studies/closed_loop_study_test.cpp
+  LIBS beamlqr::studies)
+
 beamlqr_add_test_executable(sim_tests
   SOURCES sim/linear_propagation_test.cpp sim/ode_integration_test.cpp
           sim/response_metrics_test.cpp
@@ -66,4 +71,13 @@ if(NOT BEAMLQR_SANITIZE)
       -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
       -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()
+
+# The report (papers/lqr-decentralization) and the README may only show figures that the
+# reproduce pipeline still makes, and the report must build from the pipeline's data.
+if(BEAMLQR_BUILD_APPS AND BEAMLQR_BUILD_BENCHMARKS AND NOT BEAMLQR_SANITIZE)
+  add_test(NAME report_figures_made_by_pipeline
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/papers/pipeline_figures_test.sh
+            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+  set_tests_properties(report_figures_made_by_pipeline PROPERTIES TIMEOUT 600)
 endif()

@@ -60,7 +60,8 @@ TEST_CASE("solve_care against a quad-precision reference on the 10-element beam"
       beamlqr::studies::make_lqr_problem(scenario, parameters);
   const QuadMatrix reference = reference_solution(problem.A, problem.B, problem.Q, problem.R);
   const double reference_norm = static_cast<double>(reference.norm());
-  for (const CareMethod method : {CareMethod::Schur, CareMethod::SignFunction}) {
+  for (const CareMethod method :
+       {CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling}) {
     beamlqr::control::CareOptions options;
     options.method = method;
     const beamlqr::control::CareResult result =

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "beamlqr/control/care_doubling.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"
 
 namespace {
@@ -39,7 +40,8 @@ double relative_difference(const MatrixXd& computed, const MatrixXd& exact) {
 TEST_CASE("scalar CARE matches the closed form", "[care]") {
   // 2 a p - (b^2/r) p^2 + q = 0: p = q / (sqrt(a^2 + g q) - a) for a < 0 and
   // p = (a + sqrt(a^2 + g q)) / g for a >= 0 (g = b^2/r), the forms that do not cancel.
-  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   const double a = GENERATE(-3.0, -1e-3, 0.0, 0.5, 40.0);
   const double b = 2.0, q = 3.0, r = 0.7;
   const double g = b * b / r;
@@ -58,7 +60,8 @@ TEST_CASE("scalar CARE matches the closed form", "[care]") {
 
 TEST_CASE("double integrator: gain [1, sqrt 3]", "[care]") {
   // x'' = u, Q = I, R = 1: P = [sqrt3, 1; 1, sqrt3], F = [1, sqrt3] (Drake's test case).
-  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
@@ -78,7 +81,8 @@ TEST_CASE("decoupled modal 2x2 problem matches the kernel closed form", "[care]"
   // A = [0, 1; -gamma, 0], B = [0; 1], Q = I, R = 1 (one normalised mode, omega^2 = gamma):
   // p12 = sqrt(gamma^2 + 1) - gamma = 1 / (sqrt(gamma^2 + 1) + gamma), p22 = sqrt(1 + 2 p12),
   // p11 = p22 (gamma + p12), from the (1,1), (2,2) and (1,2) entries of the equation.
-  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   const double gamma = GENERATE(1e-3, 1.0, 22.4, 1e3, 1e6);
   MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, -gamma, 0;
@@ -107,9 +111,10 @@ TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][b
   const beamlqr::studies::LqrProblem problem =
       beamlqr::studies::make_lqr_problem(scenario, parameters);
   const Eigen::Index n = problem.A.rows();
-  CareResult results[2];
+  CareResult results[3];
   int k = 0;
-  for (const CareMethod method : {CareMethod::Schur, CareMethod::SignFunction}) {
+  for (const CareMethod method :
+       {CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling}) {
     CareResult& result = results[k++];
     result = solve_care(problem.A, problem.B, problem.Q, problem.R, with_method(method));
     CAPTURE(to_string(scenario), elements, to_string(method), result.report());
@@ -131,10 +136,14 @@ TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][b
     CHECK(result.condition_estimate >= 1.0);
     CHECK(result.forward_error_estimate > 0.0);
   }
-  // Two independent methods agree within their combined forward-error estimates (the
-  // estimates are first order; a factor 10 covers their looseness).
-  const double difference = (results[0].P - results[1].P).norm() / results[1].P.norm();
-  CHECK(difference <= 10 * (results[0].forward_error_estimate + results[1].forward_error_estimate));
+  // Independent methods agree with the Schur result within their combined forward-error
+  // estimates (the estimates are first order; a factor 10 covers their looseness).
+  for (int other = 1; other < 3; ++other) {
+    CAPTURE(to_string(scenario), elements, to_string(results[other].method));
+    const double difference = (results[0].P - results[other].P).norm() / results[0].P.norm();
+    CHECK(difference <=
+          10 * (results[0].forward_error_estimate + results[other].forward_error_estimate));
+  }
 }
 
 TEST_CASE("CARE without balancing still solves a well-scaled problem", "[care]") {
@@ -143,7 +152,8 @@ TEST_CASE("CARE without balancing still solves a well-scaled problem", "[care]")
   B << 0, 1;
   CareOptions options;
   options.balance = false;
-  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   options.method = method;
   const CareResult result =
       solve_care(A, B, MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1), options);
@@ -182,6 +192,47 @@ TEST_CASE("sign-function iteration limit is a status, not an exception", "[care]
   CHECK(result.report().find("no-convergence") != std::string::npos);
 }
 
+TEST_CASE("doubling iteration limit is a status, not an exception", "[care]") {
+  beamlqr::fem::BeamParameters parameters;
+  parameters.elements = 5;
+  const beamlqr::studies::LqrProblem problem =
+      beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Point, parameters);
+  CareOptions options;
+  options.method = CareMethod::Doubling;
+  // Unlimited, the beam needs more than 5 steps (checked first, so the limit is reached).
+  const CareResult converged = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
+  REQUIRE(converged.info == beamlqr::ComputationInfo::Success);
+  REQUIRE(converged.iterations > 5);
+  options.max_iterations = 5;
+  const CareResult result = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
+  CHECK(result.info == beamlqr::ComputationInfo::NoConvergence);
+  CHECK(result.iterations == 5);
+  CHECK(result.refinement_steps == 0);
+  CHECK(result.report().find("no-convergence") != std::string::npos);
+}
+
+TEST_CASE("doubling with the Cayley parameter at an eigenvalue of A reports no solution",
+          "[care][errors]") {
+  // A = diag(2, -1) is stabilizable (b reaches the unstable mode); gamma = 2 makes A - gamma I
+  // singular, which care_doubling reports as NumericalIssue rather than a wrong P.
+  Eigen::MatrixXd A(2, 2);
+  A << 2, 0, 0, -1;
+  const Eigen::MatrixXd G = Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2);
+  const auto singular = beamlqr::control::care_doubling<double>(A, G, Q, 2.0, 50);
+  CHECK(singular.info == beamlqr::ComputationInfo::NumericalIssue);
+  // Any other gamma works: P = diag(2 + sqrt 5, sqrt 2 - 1).
+  const auto solved = beamlqr::control::care_doubling<double>(A, G, Q, 1.0, 50);
+  REQUIRE(solved.info == beamlqr::ComputationInfo::Success);
+  CHECK(std::abs(solved.P(0, 0) - (2 + std::sqrt(5.0))) <= kClosedFormTolerance * solved.P(0, 0));
+  CHECK(std::abs(solved.P(1, 1) - (std::sqrt(2.0) - 1)) <= kClosedFormTolerance * solved.P(1, 1));
+  CHECK(std::abs(solved.P(0, 1)) <= kClosedFormTolerance);
+  CHECK_THROWS_AS(
+      beamlqr::control::care_doubling<double>(A, G, Eigen::MatrixXd::Identity(3, 3), 1.0, 50),
+      std::invalid_argument);
+  CHECK_THROWS_AS(beamlqr::control::care_doubling<double>(A, G, Q, 1.0, 0), std::invalid_argument);
+}
+
 TEST_CASE("CARE on a stable system with a lightly damped, unweighted mode", "[care]") {
   // A stable, Q = 0 on the second mode: P exists (no false "not stabilizable").
   MatrixXd A = MatrixXd::Zero(4, 4);
@@ -196,7 +247,8 @@ TEST_CASE("CARE on a stable system with a lightly damped, unweighted mode", "[ca
   B(3, 0) = 1e6;
   MatrixXd Q = MatrixXd::Zero(4, 4);
   Q(0, 0) = 1;
-  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   const CareResult result = solve_care(A, B, Q, scalar(0.01), with_method(method));
   CAPTURE(to_string(method), result.report());
   CHECK(result.closed_loop_poles.real().maxCoeff() < 0.0);
@@ -255,7 +307,8 @@ TEST_CASE("solve_care rejects bad input, naming the problem", "[care][errors]") 
 }
 
 TEST_CASE("solve_care reports a missing stabilizing solution", "[care][errors]") {
-  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   using Catch::Matchers::Contains;
   // Unstable and uncontrollable: Hamiltonian eigenvalues +-1 but the +1 mode cannot move.
   {

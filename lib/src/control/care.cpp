@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "beamlqr/control/care_doubling.hpp"
 #include "beamlqr/control/care_sign_function.hpp"
 #include "beamlqr/control/lyapunov.hpp"
 #include "hamiltonian_balancing.hpp"
@@ -181,6 +182,24 @@ MethodSolution solve_by_sign_function(const Matrix& A, const Matrix& G, const Ma
   return solution;
 }
 
+MethodSolution solve_by_doubling(const Matrix& A, const Matrix& G, const Matrix& Q,
+                                 int max_iterations, double* symmetry_defect) {
+  const DoublingCareSolution<double> doubling =
+      care_doubling<double>(A, G, Q, 0.0, max_iterations, detail::LapackDoublingKernels{});
+  if (doubling.info == ComputationInfo::NumericalIssue) {
+    throw_no_stabilizing_solution("the doubling iteration (Cayley parameter " +
+                                  detail::to_text(doubling.gamma) +
+                                  ") met a singular or non-finite iterate after " +
+                                  std::to_string(doubling.iterations) + " steps");
+  }
+  MethodSolution solution;
+  solution.P = doubling.P;
+  solution.iterations = doubling.iterations;
+  solution.info = doubling.info;
+  *symmetry_defect = doubling.symmetry_defect;
+  return solution;
+}
+
 double symmetry_defect(const Matrix& P) {
   return (P - P.transpose()).norm() / norm_or_one(P.norm());
 }
@@ -209,11 +228,21 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
 
   CareResult result;
   result.method = options.method;
-  MethodSolution solution = options.method == CareMethod::Schur
-                                ? solve_by_schur(A, G, Q)
-                                : solve_by_sign_function(A, G, Q, options.max_iterations);
+  MethodSolution solution;
+  switch (options.method) {
+    case CareMethod::Schur:
+      solution = solve_by_schur(A, G, Q);
+      result.symmetry_defect = symmetry_defect(solution.P);
+      break;
+    case CareMethod::SignFunction:
+      solution = solve_by_sign_function(A, G, Q, options.max_iterations);
+      result.symmetry_defect = symmetry_defect(solution.P);
+      break;
+    case CareMethod::Doubling:
+      solution = solve_by_doubling(A, G, Q, options.max_iterations, &result.symmetry_defect);
+      break;
+  }
   result.iterations = solution.iterations;
-  result.symmetry_defect = symmetry_defect(solution.P);
   Matrix P = (solution.P + solution.P.transpose()) / 2.0;
   if (!P.allFinite()) throw_no_stabilizing_solution("the computed solution is not finite");
 
@@ -249,15 +278,18 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
   // A - B F = D (A~ - G~ P~) D^-1: the poles are those of the balanced closed loop.
   const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
   if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
-  const LyapunovSolver closed_loop_solver = make_lyapunov_solver(closed_loop);
-  result.closed_loop_poles = closed_loop_solver.eigenvalues();
+  // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).
+  const Matrix closed_loop_form =
+      detail::real_schur(closed_loop, detail::SchurOrdering::None, detail::SchurVectors::Skip)
+          .schur_form;
+  result.closed_loop_poles = quasi_triangular_eigenvalues<double>(closed_loop_form);
   const double max_real_part = result.closed_loop_poles.real().maxCoeff();
   if (converged && !(max_real_part < 0.0)) {
     throw_no_stabilizing_solution("the closed loop A - B F has a pole with real part " +
                                   detail::to_text(max_real_part));
   }
   if (options.estimate_condition && max_real_part < 0.0) {
-    const double sep_inverse = closed_loop_solver.inverse_operator_norm_estimate();
+    const double sep_inverse = lyapunov_inverse_norm_estimate<double>(closed_loop_form);
     const double p_norm = norm_or_one(P.norm());
     result.condition_estimate =
         sep_inverse * (Q.norm() + 2.0 * A.norm() * p_norm + G.norm() * p_norm * p_norm) / p_norm;
@@ -283,6 +315,8 @@ const char* to_string(CareMethod method) noexcept {
       return "schur";
     case CareMethod::SignFunction:
       return "sign-function";
+    case CareMethod::Doubling:
+      return "doubling";
   }
   return "unknown";
 }

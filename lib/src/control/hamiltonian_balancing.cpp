@@ -15,17 +15,25 @@ constexpr int kMaxSweeps = 100;
 Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bt,
                                     const Eigen::MatrixXd& Q) {
   const Eigen::Index n = A.rows();
-  Eigen::MatrixXd a = A.cwiseAbs();
-  Eigen::MatrixXd g = (Bt.transpose() * Bt).cwiseAbs();
-  Eigen::MatrixXd q = Q.cwiseAbs();
+  // The scaled matrices are never formed: with d = 2^exponent, column i of |A~| sums to
+  // d_i sum_j |a_ji| / d_j, row i to (1/d_i) sum_j |a_ij| d_j, row i of |Q~| (symmetric) to
+  // d_i sum_j |q_ji| d_j and row i of |G~| to (1/d_i) sum_j |g_ji| / d_j: contiguous dot
+  // products with the columns of |A|, |A|^T, |Q| and |G| (O(n^2) per sweep, no strided
+  // row updates).
+  const Eigen::MatrixXd a = A.cwiseAbs();
+  const Eigen::MatrixXd a_transpose = a.transpose();
+  const Eigen::MatrixXd g = (Bt.transpose() * Bt).cwiseAbs();
+  const Eigen::MatrixXd q = Q.cwiseAbs();
   Eigen::VectorXi exponent = Eigen::VectorXi::Zero(n);
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n), d_inverse = Eigen::VectorXd::Ones(n);
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     bool changed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
       // Entries of H~ that grow with d_i (column i of A, Q) and shrink with it (row i of
       // A, G); the diagonal of A is invariant.
-      const double growing = a.col(i).sum() - a(i, i) + q.row(i).sum();
-      const double shrinking = a.row(i).sum() - a(i, i) + g.row(i).sum();
+      const double growing = d(i) * (a.col(i).dot(d_inverse) + q.col(i).dot(d)) - a(i, i);
+      const double shrinking =
+          d_inverse(i) * (a_transpose.col(i).dot(d) + g.col(i).dot(d_inverse)) - a(i, i);
       if (!(growing > 0.0) || !(shrinking > 0.0)) continue;
       const int step = static_cast<int>(std::lround(0.5 * std::log2(shrinking / growing)));
       const int clamped =
@@ -34,23 +42,19 @@ Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::Matri
       const double factor = std::ldexp(1.0, clamped);
       if (!(growing * factor + shrinking / factor < 0.95 * (growing + shrinking))) continue;
       exponent(i) += clamped;
-      a.col(i) *= factor;
-      a.row(i) /= factor;
-      q.col(i) *= factor;
-      q.row(i) *= factor;
-      g.col(i) /= factor;
-      g.row(i) /= factor;
+      d(i) = std::ldexp(1.0, exponent(i));
+      d_inverse(i) = std::ldexp(1.0, -exponent(i));
       changed = true;
     }
     if (!changed) break;
   }
   // Common factor 2^k: G~ scales by 4^-k, Q~ by 4^k; equalise their Frobenius norms.
-  const double g_norm = g.norm(), q_norm = q.norm();
+  const double g_norm = (d_inverse.asDiagonal() * g * d_inverse.asDiagonal()).norm();
+  const double q_norm = (d.asDiagonal() * q * d.asDiagonal()).norm();
   int common = 0;
   if (g_norm > 0.0 && q_norm > 0.0) {
     common = static_cast<int>(std::lround(0.25 * std::log2(g_norm / q_norm)));
   }
-  Eigen::VectorXd d(n);
   for (Eigen::Index i = 0; i < n; ++i) d(i) = std::ldexp(1.0, exponent(i) + common);
   return d;
 }

@@ -1,24 +1,48 @@
 #include "lapack_inverse.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <vector>
 
 extern "C" {
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
 void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
              const int* lwork, int* info);
+void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
+             const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_length);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc, std::size_t transa_length,
+            std::size_t transb_length);
+void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
+             double* rcond, double* work, int* iwork, int* info, std::size_t norm_length);
 }
 
 namespace beamlqr::control::detail {
 
-bool LapackInverse::operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const {
+namespace {
+
+// LU factors of `matrix` in place and log|det| from the pivots; false on a zero pivot.
+bool factor_with_log_determinant(Eigen::MatrixXd& matrix, std::vector<int>& pivots,
+                                 double& log_abs_determinant) {
   const int n = static_cast<int>(matrix.rows());
-  std::vector<int> pivots(static_cast<std::size_t>(n));
+  pivots.resize(static_cast<std::size_t>(n));
   int info = 0;
   dgetrf_(&n, &n, matrix.data(), &n, pivots.data(), &info);
   if (info != 0) return false;
   log_abs_determinant = 0.0;
   for (int k = 0; k < n; ++k) log_abs_determinant += std::log(std::abs(matrix(k, k)));
+  return true;
+}
+
+}  // namespace
+
+bool LapackInverse::operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const {
+  const int n = static_cast<int>(matrix.rows());
+  std::vector<int> pivots;
+  int info = 0;
+  if (!factor_with_log_determinant(matrix, pivots, log_abs_determinant)) return false;
   int lwork = -1;
   double optimal = 0.0;
   dgetri_(&n, matrix.data(), &n, pivots.data(), &optimal, &lwork, &info);
@@ -26,6 +50,40 @@ bool LapackInverse::operator()(Eigen::MatrixXd& matrix, double& log_abs_determin
   std::vector<double> work(static_cast<std::size_t>(lwork > 1 ? lwork : 1));
   dgetri_(&n, matrix.data(), &n, pivots.data(), work.data(), &lwork, &info);
   return info == 0 && matrix.allFinite();
+}
+
+bool LapackDoublingKernels::solve(Eigen::MatrixXd& matrix, Eigen::MatrixXd& rhs) const {
+  const int n = static_cast<int>(matrix.rows());
+  const int columns = static_cast<int>(rhs.cols());
+  const double one_norm = matrix.cwiseAbs().colwise().sum().maxCoeff();
+  std::vector<int> pivots(static_cast<std::size_t>(n));
+  int info = 0;
+  dgetrf_(&n, &n, matrix.data(), &n, pivots.data(), &info);
+  if (info != 0) return false;
+  std::vector<double> work(4 * static_cast<std::size_t>(n));
+  std::vector<int> iwork(static_cast<std::size_t>(n));
+  double rcond = 0.0;
+  dgecon_("1", &n, matrix.data(), &n, &one_norm, &rcond, work.data(), iwork.data(), &info, 1);
+  if (info != 0 || !(rcond > std::numeric_limits<double>::epsilon())) return false;
+  dgetrs_("N", &n, &columns, matrix.data(), &n, pivots.data(), rhs.data(), &n, &info, 1);
+  return info == 0 && rhs.allFinite();
+}
+
+bool LapackDoublingKernels::log_abs_determinant(Eigen::MatrixXd& matrix, double& value) const {
+  std::vector<int> pivots;
+  return factor_with_log_determinant(matrix, pivots, value);
+}
+
+void LapackDoublingKernels::multiply(const Eigen::Ref<const Eigen::MatrixXd>& X, bool transpose_x,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& Y, double beta,
+                                     Eigen::Ref<Eigen::MatrixXd> C) const {
+  const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols());
+  const int k = static_cast<int>(Y.rows());
+  const int ldx = static_cast<int>(X.outerStride()), ldy = static_cast<int>(Y.outerStride());
+  const int ldc = static_cast<int>(C.outerStride());
+  const double alpha = 1.0;
+  dgemm_(transpose_x ? "T" : "N", "N", &m, &n, &k, &alpha, X.data(), &ldx, Y.data(), &ldy, &beta,
+         C.data(), &ldc, 1, 1);
 }
 
 }  // namespace beamlqr::control::detail

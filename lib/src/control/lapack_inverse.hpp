@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Private: in-place inverse of a general matrix by LAPACK dgetrf + dgetri (OpenBLAS on
-/// Debian), the inverter of the double-precision sign-function iteration.
+/// Private: LAPACK LU (dgetrf, OpenBLAS on Debian) for the double-precision iterations: the
+/// in-place inverse of the sign-function iteration and the linear solve of the doubling
+/// algorithm.
 
 #include <Eigen/Dense>
 
@@ -12,6 +13,21 @@ namespace beamlqr::control::detail {
 /// three times faster at the orders of the beam Hamiltonians (benchmarks/eigen_blas).
 struct LapackInverse {
   bool operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const;
+};
+
+/// The dense kernels of care_doubling in LAPACK/BLAS (dgetrf + dgecon + dgetrs, dgemm):
+/// same contract as EigenDoublingKernels<double>, several times faster (OpenBLAS uses the
+/// machine's vector units, which a portable build of Eigen does not).
+struct LapackDoublingKernels {
+  /// Overwrites rhs by M^-1 rhs (M destroyed); false if the reciprocal 1-norm condition
+  /// estimate of M is below eps or the solution is not finite.
+  bool solve(Eigen::MatrixXd& matrix, Eigen::MatrixXd& rhs) const;
+  /// log|det M| (dgetrf; M destroyed); false if M is exactly singular.
+  bool log_abs_determinant(Eigen::MatrixXd& matrix, double& value) const;
+  /// C = op(X) Y + beta C, op(X) = X or X^T.
+  void multiply(const Eigen::Ref<const Eigen::MatrixXd>& X, bool transpose_x,
+                const Eigen::Ref<const Eigen::MatrixXd>& Y, double beta,
+                Eigen::Ref<Eigen::MatrixXd> C) const;
 };
 
 }  // namespace beamlqr::control::detail

@@ -25,24 +25,30 @@ int select_open_left_half_plane(const double* real_part, const double* /*imag_pa
 
 }  // namespace
 
-RealSchurForm real_schur(const Eigen::Ref<const Eigen::MatrixXd>& A, SchurOrdering ordering) {
+RealSchurForm real_schur(const Eigen::Ref<const Eigen::MatrixXd>& A, SchurOrdering ordering,
+                         SchurVectors vectors) {
   const int n = static_cast<int>(A.rows());
+  const bool with_vectors = vectors == SchurVectors::Compute;
   RealSchurForm result;
   result.schur_form = A;
-  result.schur_vectors.resize(n, n);
+  // Without vectors dgees does not reference VS, but LDVS >= 1 and a valid pointer.
+  if (with_vectors) result.schur_vectors.resize(n, n);
+  double unused_vector = 0.0;
+  double* vectors_data = with_vectors ? result.schur_vectors.data() : &unused_vector;
+  const int ldvs = with_vectors ? n : 1;
   std::vector<double> real_parts(static_cast<std::size_t>(n)), imag_parts(real_parts.size());
   std::vector<int> bwork(real_parts.size());
-  const char jobvs = 'V';
+  const char jobvs = with_vectors ? 'V' : 'N';
   const char sort = ordering == SchurOrdering::StableFirst ? 'S' : 'N';
   int sdim = 0, info = 0, lwork = -1;
   double optimal_lwork = 0.0;
   dgees_(&jobvs, &sort, select_open_left_half_plane, &n, result.schur_form.data(), &n, &sdim,
-         real_parts.data(), imag_parts.data(), result.schur_vectors.data(), &n, &optimal_lwork,
-         &lwork, bwork.data(), &info, 1, 1);
+         real_parts.data(), imag_parts.data(), vectors_data, &ldvs, &optimal_lwork, &lwork,
+         bwork.data(), &info, 1, 1);
   lwork = static_cast<int>(optimal_lwork);
   std::vector<double> work(static_cast<std::size_t>(lwork > 1 ? lwork : 1));
   dgees_(&jobvs, &sort, select_open_left_half_plane, &n, result.schur_form.data(), &n, &sdim,
-         real_parts.data(), imag_parts.data(), result.schur_vectors.data(), &n, work.data(), &lwork,
+         real_parts.data(), imag_parts.data(), vectors_data, &ldvs, work.data(), &lwork,
          bwork.data(), &info, 1, 1);
   if (info < 0 || (info > 0 && info <= n)) {
     throw NumericalError("real_schur: LAPACK dgees failed (INFO = " + std::to_string(info) +

@@ -29,8 +29,8 @@ Eigen::VectorXd output_times(const ResponseOptions& options, const char* functio
   require(std::isfinite(options.horizon_s) && options.horizon_s > 0.0,
           std::string(function) + ": horizon must be positive, got " +
               std::to_string(options.horizon_s));
-  require(options.samples >= 2, std::string(function) + ": samples must be >= 2, got " +
-                                    std::to_string(options.samples));
+  require(options.samples >= 2,
+          std::string(function) + ": samples must be >= 2, got " + std::to_string(options.samples));
   return Eigen::VectorXd::LinSpaced(options.samples, 0.0, options.horizon_s);
 }
 
@@ -80,8 +80,7 @@ ControllerPerformance controller_performance(const LqrProblem& problem,
   const std::complex<double> pole = cost.closed_loop_poles(slowest);
   performance.closed_loop_max_real = pole.real();
   performance.slowest_mode_frequency = std::abs(pole);
-  performance.slowest_mode_damping =
-      std::abs(pole) > 0.0 ? -pole.real() / std::abs(pole) : 0.0;
+  performance.slowest_mode_damping = std::abs(pole) > 0.0 ? -pole.real() / std::abs(pole) : 0.0;
   return performance;
 }
 
@@ -116,13 +115,12 @@ ClosedLoopResponse simulate_ode_response(const BeamStudy& study,
   ode_options.method = sim::OdeMethod::RungeKuttaPrinceDormand8;
   ode_options.absolute_tolerance = absolute_tolerance;
   ode_options.relative_tolerance = relative_tolerance;
-  sim::Trajectory trajectory =
-      sim::integrate_ode(study.problem.A, study.problem.B, law, study.problem.x0, times, ode_options);
+  sim::Trajectory trajectory = sim::integrate_ode(study.problem.A, study.problem.B, law,
+                                                  study.problem.x0, times, ode_options);
   if (trajectory.info != ComputationInfo::Success) {
     throw NumericalError("simulate_ode_response: " + trajectory.message);
   }
-  Eigen::MatrixXd inputs =
-      sim::input_history(law, static_cast<int>(gain.rows()), trajectory);
+  Eigen::MatrixXd inputs = sim::input_history(law, static_cast<int>(gain.rows()), trajectory);
   return summarise(study, std::move(trajectory), std::move(inputs), options);
 }
 
@@ -137,8 +135,9 @@ std::vector<BandedGainResult> band_tradeoff(const BeamStudy& study,
     rows = columns;  // one input per free DOF, at its node
   } else {
     const double spacing = study.model.parameters().element_length();
-    rows = Eigen::Map<const Eigen::VectorXd>(study.actuator_positions_m.data(),
-                                             static_cast<Eigen::Index>(study.actuator_positions_m.size())) /
+    rows = Eigen::Map<const Eigen::VectorXd>(
+               study.actuator_positions_m.data(),
+               static_cast<Eigen::Index>(study.actuator_positions_m.size())) /
            spacing;
   }
   const analysis::GainLocality displacement(nodal.displacement, rows, columns);

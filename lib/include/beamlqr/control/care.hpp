@@ -19,22 +19,26 @@ enum class CareMethod {
   Schur,
   /// Scaled matrix sign function of the Hamiltonian (Byers 1987), in its symmetric form.
   SignFunction,
+  /// Structure-preserving doubling algorithm (Chu, Fan & Lin 2005) on n x n matrices after
+  /// a Cayley transform of the Hamiltonian (care_doubling.hpp).
+  Doubling,
 };
 
-/// "schur" or "sign-function".
+/// "schur", "sign-function" or "doubling".
 [[nodiscard]] const char* to_string(CareMethod method) noexcept;
 
 /// Options of solve_care; the defaults suit stiff structural models.
 struct CareOptions {
-  /// Schur is the faster of the two on the beam models (benchmarks/care_benchmark.cpp:
-  /// 13-16 sign steps cost about twice one ordered Schur form), equally accurate after
-  /// refinement.
+  /// Schur is the fastest on the beam models (benchmarks/care_benchmark.cpp, CPU time):
+  /// 13-16 sign steps cost about twice one ordered Schur form, and the 15-22 doubling steps
+  /// of the lightly damped beam (each about 14 n x n products) cost about as much as it, at
+  /// 50 to 200 elements; all three are equally accurate after refinement.
   CareMethod method = CareMethod::Schur;
   /// Symplectic diagonal balancing of the Hamiltonian by powers of two, which finds the
   /// energy coordinates (omega q, q') of a modal model and includes the block scaling
   /// P = c P', c = sqrt(||Q||/||G||) (SLICOT SB02MD, SCAL = 'G'). Exact: no rounding.
   bool balance = true;
-  int max_iterations = 100;      ///< sign-function steps before info = NoConvergence
+  int max_iterations = 100;      ///< sign or doubling steps before info = NoConvergence
   int max_refinement_steps = 3;  ///< Newton-Kleinman steps at most
   /// Refine while the relative residual, in the caller's or in the balanced coordinates,
   /// exceeds this; a step that reduces neither is discarded and ends the refinement, a step
@@ -53,8 +57,9 @@ struct CareResult {
   /// ||A^T P + P A - P G P + Q||_F / (||Q||_F + 2||A^T P||_F + ||P G P||_F), G = B R^-1 B^T
   /// (with N: of the equivalent equation with A - B R^-1 N^T, Q - N R^-1 N^T).
   double relative_residual = std::numeric_limits<double>::quiet_NaN();
-  /// ||P0 - P0^T||_F / ||P0||_F of the method's unsymmetrized P0 (U21 U11^-1 or the
-  /// least-squares solution of the sign method), before symmetrization and refinement.
+  /// ||P0 - P0^T||_F / ||P0||_F of the method's unsymmetrized P0 (U21 U11^-1, the
+  /// least-squares solution of the sign method, or the last doubling iterate before its
+  /// symmetrization), before refinement.
   double symmetry_defect = std::numeric_limits<double>::quiet_NaN();
   /// First-order relative condition number of P (Kenney & Hewer 1990), estimated as in
   /// SLICOT SB02RD: sep^-1 (||Q|| + 2||A|| ||P|| + ||G|| ||P||^2) / ||P|| (Frobenius norms,
@@ -63,7 +68,7 @@ struct CareResult {
   /// Estimated ||P - P_exact||_F / ||P||_F: sep^-1 (||residual|| + its rounding error)
   /// / ||P|| (SB02RD's FERR in spirit; first order, balanced coordinates).
   double forward_error_estimate = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;        ///< sign-function steps (0 for Schur)
+  int iterations = 0;        ///< sign-function or doubling steps (0 for Schur)
   int refinement_steps = 0;  ///< accepted Newton-Kleinman steps
   CareMethod method = CareMethod::Schur;
   ComputationInfo info = ComputationInfo::NumericalIssue;  ///< NoConvergence: limit hit

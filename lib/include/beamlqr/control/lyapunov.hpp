@@ -93,6 +93,59 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
   }
 }
 
+/// Eigenvalues of an upper quasi-triangular T (a real Schur form), read from its 1 x 1 and
+/// 2 x 2 diagonal blocks.
+template <class Scalar>
+[[nodiscard]] Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> quasi_triangular_eigenvalues(
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& schur_form) {
+  using std::abs;
+  using std::sqrt;
+  const Eigen::Index n = schur_form.rows();
+  Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> values(n);
+  for (Eigen::Index k = 0; k < n;) {
+    if (k + 1 < n && schur_form(k + 1, k) != Scalar(0)) {
+      const Scalar a = schur_form(k, k), b = schur_form(k, k + 1);
+      const Scalar c = schur_form(k + 1, k), d = schur_form(k + 1, k + 1);
+      const Scalar mean = (a + d) / Scalar(2);
+      const Scalar imag = sqrt(abs((a - d) * (a - d) / Scalar(4) + b * c));
+      values(k) = std::complex<Scalar>(mean, imag);
+      values(k + 1) = std::complex<Scalar>(mean, -imag);
+      k += 2;
+    } else {
+      values(k) = std::complex<Scalar>(schur_form(k, k), Scalar(0));
+      k += 1;
+    }
+  }
+  return values;
+}
+
+/// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for the Lyapunov operator
+/// Omega(X) = A^T X + X A on symmetric matrices in the Frobenius norm, from the real Schur
+/// form T of A alone (the norm is the same in Schur coordinates, U being orthogonal), by
+/// `iterations` steps of the power method on Omega^-* Omega^-1; each step costs two
+/// quasi-triangular solves.
+template <class Scalar>
+[[nodiscard]] Scalar lyapunov_inverse_norm_estimate(
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& schur_form, int iterations = 4) {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::Index n = schur_form.rows();
+  const Matrix flipped_form = schur_form.transpose().reverse();
+  Matrix X = Matrix::Ones(n, n) + Matrix::Identity(n, n);
+  X /= X.norm();
+  Scalar estimate(0);
+  for (int k = 0; k < iterations; ++k) {
+    Matrix Y = X;
+    solve_quasi_triangular_lyapunov<Scalar>(schur_form, Y);
+    const Scalar y_norm = Y.norm();
+    if (y_norm > estimate) estimate = y_norm;
+    Matrix flipped = (Y / y_norm).reverse();
+    solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
+    X = flipped.reverse();
+    X /= X.norm();
+  }
+  return estimate;
+}
+
 /// Bartels-Stewart solver for A^T X + X A + Q = 0 that keeps the real Schur form
 /// A = U T U^T, so that many right-hand sides (Newton-Kleinman steps, condition estimation)
 /// cost O(n^3) each without refactorising A.
@@ -149,25 +202,7 @@ class LyapunovSolverT {
 
   /// Eigenvalues of A, read from the diagonal blocks of T.
   [[nodiscard]] Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> eigenvalues() const {
-    using std::abs;
-    using std::sqrt;
-    const Eigen::Index n = schur_form_.rows();
-    Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> values(n);
-    for (Eigen::Index k = 0; k < n;) {
-      if (k + 1 < n && schur_form_(k + 1, k) != Scalar(0)) {
-        const Scalar a = schur_form_(k, k), b = schur_form_(k, k + 1);
-        const Scalar c = schur_form_(k + 1, k), d = schur_form_(k + 1, k + 1);
-        const Scalar mean = (a + d) / Scalar(2);
-        const Scalar imag = sqrt(abs((a - d) * (a - d) / Scalar(4) + b * c));
-        values(k) = std::complex<Scalar>(mean, imag);
-        values(k + 1) = std::complex<Scalar>(mean, -imag);
-        k += 2;
-      } else {
-        values(k) = std::complex<Scalar>(schur_form_(k, k), Scalar(0));
-        k += 1;
-      }
-    }
-    return values;
+    return quasi_triangular_eigenvalues<Scalar>(schur_form_);
   }
 
   [[nodiscard]] Eigen::Index size() const { return schur_form_.rows(); }
@@ -175,26 +210,9 @@ class LyapunovSolverT {
   [[nodiscard]] const Matrix& schur_vectors() const { return schur_vectors_; }
 
   /// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for the Lyapunov operator
-  /// Omega(X) = A^T X + X A on symmetric matrices in the Frobenius norm, by `iterations`
-  /// steps of the power method on Omega^-* Omega^-1. Works in Schur coordinates, where the
-  /// norm is the same (U is orthogonal), so each step costs two quasi-triangular solves.
+  /// Omega(X) = A^T X + X A: lyapunov_inverse_norm_estimate on the Schur form T.
   [[nodiscard]] Scalar inverse_operator_norm_estimate(int iterations = 4) const {
-    const Eigen::Index n = schur_form_.rows();
-    const Matrix flipped_form = schur_form_.transpose().reverse();
-    Matrix X = Matrix::Ones(n, n) + Matrix::Identity(n, n);
-    X /= X.norm();
-    Scalar estimate(0);
-    for (int k = 0; k < iterations; ++k) {
-      Matrix Y = X;
-      solve_quasi_triangular_lyapunov<Scalar>(schur_form_, Y);
-      const Scalar y_norm = Y.norm();
-      if (y_norm > estimate) estimate = y_norm;
-      Matrix flipped = (Y / y_norm).reverse();
-      solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
-      X = flipped.reverse();
-      X /= X.norm();
-    }
-    return estimate;
+    return lyapunov_inverse_norm_estimate<Scalar>(schur_form_, iterations);
   }
 
  private:

@@ -35,7 +35,8 @@ struct LqrProblem {
   Eigen::VectorXd x0;  ///< first min(15, m) modal displacements 1e-5, all else 0
 };
 
-/// Builds the scenario on the beam `parameters` (Table 1 defaults; `elements` sets N_e).
+/// Builds the scenario on the beam `parameters` (Table 1 defaults; `elements` sets N_e): the
+/// problem of make_beam_study (beam_study.hpp) with the paper's weights and actuators.
 /// @throws std::invalid_argument on invalid parameters (fem::BeamParameters::validate).
 [[nodiscard]] LqrProblem make_lqr_problem(LqrScenario scenario,
                                           const fem::BeamParameters& parameters);

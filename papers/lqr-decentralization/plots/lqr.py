@@ -1,0 +1,211 @@
+#!/usr/bin/python3
+"""Figures of the `beamlqr lqr` studies (seed paper Section 3.4, Figures 3-7).
+
+Usage: /usr/bin/python3 lqr.py DATA_DIR FIGURES_DIR
+
+DATA_DIR holds one folder per run of `beamlqr lqr --out DATA_DIR/<run>`: `distributed`,
+`point`, `collocated` and optionally `distributed-unit-max`. Each figure is drawn when its
+folder exists; PNG + SVG go to FIGURES_DIR:
+  lqr_<run>_response      (Figures 3, 5, 7) nodal deflection of every node, open loop and
+                          closed loop, the total mechanical energy (log scale) and max |u|;
+  lqr_distributed_gains   (Figure 4, all eight blocks) heat maps of f_1z ... tau_2theta;
+  lqr_point_profiles      (Figure 6) f_1z and f_2z along the beam for each point actuator;
+  lqr_collocated_scale    J / J_LQR of the collocated controller against its gain scale;
+  lqr_band_tradeoff       J / J_LQR of the LQR gains truncated to bandwidth k (unstable: x).
+"""
+import math
+import pathlib
+import sys
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from plot_common import read_columns, read_rows, read_summary, save
+
+
+def deflection_matrix(path):
+    table = read_columns(path)
+    times = np.array(table.pop("t_s"))
+    nodes = sorted(table, key=lambda name: int(name.split("_")[1]))
+    return times, np.array([table[name] for name in nodes])
+
+
+def plot_response(data, run, figures):
+    summary = read_summary(data)
+    t_open, w_open = deflection_matrix(data / "deflection_open.csv")
+    t_closed, w_closed = deflection_matrix(data / "deflection_closed.csv")
+    energy = read_columns(data / "energy.csv")
+    control = read_columns(data / "control.csv")
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), constrained_layout=True)
+    scale = 1e6  # micrometres
+    for ax, t, w, title in ((axes[0, 0], t_open, w_open, "open loop"),
+                            (axes[0, 1], t_closed, w_closed, "closed loop")):
+        for row in w:
+            ax.plot(t, scale * row, linewidth=0.5, color="tab:blue", alpha=0.35)
+        middle = w.shape[0] // 2
+        ax.plot(t, scale * w[middle], linewidth=1.0, color="black",
+                label=f"node {middle} (mid-span)")
+        ax.legend(loc="upper right")
+        ax.set_xlabel("time t (s)")
+        ax.set_ylabel(r"nodal deflection w ($\mu$m)")
+        ax.set_title(f"{title}: all {w.shape[0]} nodes, {len(t)} samples")
+        ax.grid(True, alpha=0.3)
+    limit = 1.05 * scale * max(np.abs(w_open).max(), np.abs(w_closed).max())
+    axes[0, 0].set_ylim(-limit, limit)
+    axes[0, 1].set_ylim(-limit, limit)
+    ax = axes[1, 0]
+    ax.semilogy(energy["t_s"], energy["energy_open_J"], label="open loop")
+    ax.semilogy(energy["t_s"], energy["energy_closed_J"], label="closed loop")
+    if "energy_saturated_J" in energy:
+        ax.semilogy(energy["t_s"], energy["energy_saturated_J"], "--",
+                    label=f"saturated |u| <= {summary['saturation']['limit']:g}")
+    ax.axhline(0.01 * energy["energy_closed_J"][0], color="grey", linestyle=":",
+               label="1% of E(0)")
+    settle = summary["settling_time_s"]
+    if settle is not None:
+        ax.axvline(settle, color="tab:orange", linestyle=":",
+                   label=f"1% settling {settle:.3g} s")
+    ax.set_ylim(bottom=max(1e-8 * energy["energy_closed_J"][0],
+                           0.5 * min(e for e in energy["energy_closed_J"] if e > 0)))
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("mechanical energy E (J)")
+    ax.set_title("total mechanical energy")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    ax = axes[1, 1]
+    unit = "N, N m" if run.startswith("distributed") else "N"
+    ax.plot(control["t_s"], control["max_abs_u"], label="closed loop")
+    if "max_abs_u_saturated" in control:
+        ax.plot(control["t_s"], control["max_abs_u_saturated"], "--", label="saturated")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel(f"max over actuators |u| ({unit})")
+    ax.set_title(f"control effort (peak {summary['peak_control_effort']:.3g})")
+    ax.set_xscale("symlog", linthresh=0.01)
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    ratio = f", J/J_LQR = {summary['J_ratio_to_lqr']:.4g}" if "J_ratio_to_lqr" in summary else ""
+    fig.suptitle(f"{run}: {summary['elements']} elements, J = {summary['J']:.4g}{ratio}")
+    save(fig, figures, f"lqr_{run}_response")
+
+
+def plot_distributed_gains(data, run, figures):
+    rows = read_rows(data / "gain_blocks.csv")
+    names = ["f_1z", "f_2z", "f_1theta", "f_2theta", "tau_1z", "tau_2z", "tau_1theta",
+             "tau_2theta"]
+    nodes = sorted({int(float(r["actuator_node"])) for r in rows})
+    n = len(nodes)
+    index = {node: i for i, node in enumerate(nodes)}
+    units = {"f_1z": "N/m", "f_2z": "N s/m", "f_1theta": "N/rad", "f_2theta": "N s/rad",
+             "tau_1z": "N m/m", "tau_2z": "N m s/m", "tau_1theta": "N m/rad",
+             "tau_2theta": "N m s/rad"}
+    fig, axes = plt.subplots(2, 4, figsize=(15, 7.5), constrained_layout=True)
+    for ax, name in zip(axes.flat, names):
+        block = np.zeros((n, n))
+        for r in rows:
+            block[index[int(float(r["actuator_node"]))], index[int(float(r["sensor_node"]))]] = \
+                float(r[name])
+        bound = np.abs(block).max()
+        image = ax.imshow(block, cmap="RdBu_r", vmin=-bound, vmax=bound, origin="upper",
+                          extent=(nodes[0] - 0.5, nodes[-1] + 0.5, nodes[-1] + 0.5,
+                                  nodes[0] - 0.5))
+        label = name.replace("theta", r"\theta").replace("tau", r"\tau")
+        ax.set_title(rf"${label.split('_')[0]}_{{{label.split('_')[1]}}}$")
+        ax.set_xlabel("sensor node j")
+        ax.set_ylabel("actuator node i")
+        fig.colorbar(image, ax=ax, shrink=0.8, label=units[name])
+    summary = read_summary(data)
+    fig.suptitle(f"distributed LQR nodal gains (eq. 44), {summary['elements']} elements, "
+                 f"{summary['normalization']} modes")
+    save(fig, figures, f"lqr_{run}_gains")
+
+
+def plot_point_profiles(data, run, figures):
+    rows = read_rows(data / "gain_profiles.csv")
+    actuators = sorted({int(float(r["actuator"])) for r in rows})
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
+    for column, unit, ax in (("f_1z", "N/m", axes[0]), ("f_2z", "N s/m", axes[1])):
+        for a in actuators:
+            mine = [r for r in rows if int(float(r["actuator"])) == a]
+            x = [float(r["x_m"]) for r in mine]
+            ax.plot(x, [float(r[column]) for r in mine], "o-", markersize=2.5,
+                    label=f"actuator at x = {float(mine[0]['actuator_x_m']):.4g} m")
+            ax.axvline(float(mine[0]["actuator_x_m"]), color=ax.lines[-1].get_color(),
+                       linestyle=":", linewidth=1)
+        ax.set_xlabel("sensor position x (m)")
+        ax.set_ylabel(f"{column} gain on w(x) ({unit})")
+        ax.set_title(rf"${column[0]}_{{{column[2:]}}}$ profile along the beam")
+        ax.grid(True, alpha=0.3)
+        ax.legend()
+    summary = read_summary(data)
+    fig.suptitle(f"point-force LQR: nodal gains on the deflection, {summary['elements']} elements")
+    save(fig, figures, f"lqr_{run}_profiles")
+
+
+def plot_scale_sweep(data, run, figures):
+    sweep = read_columns(data / "scale_sweep.csv")
+    summary = read_summary(data)
+    fig, ax = plt.subplots(figsize=(6.4, 4.5), constrained_layout=True)
+    finite = [(s, j) for s, j in zip(sweep["scale"], sweep["J_ratio_to_lqr"]) if math.isfinite(j)]
+    ax.loglog([s for s, _ in finite], [j for _, j in finite], "o-", markersize=3,
+              label="J(s) / J_LQR")
+    best = summary["best_scale"]
+    ax.loglog([best["scale"]], [best["J_ratio_to_lqr"]], "r*", markersize=12,
+              label=f"best s = {best['scale']:.4g}, J/J_LQR = {best['J_ratio_to_lqr']:.4g}")
+    ax.loglog([1.0], [summary["J_ratio_to_lqr"]], "ks",
+              label=f"inherited (s = 1), J/J_LQR = {summary['J_ratio_to_lqr']:.4g}")
+    ax.axhline(1.0, color="grey", linestyle=":", label="LQR")
+    ax.set_xlabel(r"gain scale s  ($u_i = -s\,g_i\,\dot w(x_i)$)")
+    ax.set_ylabel("J / J_LQR")
+    ax.set_title("collocated velocity feedback: one gain scale")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    save(fig, figures, f"lqr_{run}_scale")
+
+
+def plot_band_tradeoff(runs, figures):
+    fig, ax = plt.subplots(figsize=(9.5, 4.8), constrained_layout=True)
+    for run, data in runs:
+        table = read_columns(data / "band_tradeoff.csv")
+        k = np.array(table["half_width_nodes"])
+        stable = np.array(table["stabilizing"]) == 1.0
+        ratio = np.array(table["J_ratio_to_lqr"])
+        x = k + 1  # log axis: plotted at k + 1
+        # Unstable bandwidths have no cost (NaN in the CSV): the line breaks there.
+        line, = ax.loglog(x, np.where(stable, ratio, np.nan), "o-", label=run)
+        if (~stable).any():
+            top = np.nanmax(ratio[stable]) if stable.any() else 1.0
+            ax.loglog(x[~stable], np.full((~stable).sum(), 2 * top), "x", color=line.get_color(),
+                      markersize=9, label=f"{run}: unstable")
+    ax.axhline(1.0, color="grey", linestyle=":")
+    ax.set_xlabel("bandwidth k + 1 (nodal gains zeroed beyond k nodes)")
+    ax.set_ylabel("J(k) / J_LQR")
+    ax.set_title("locality / performance trade-off of banded nodal gains")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
+    save(fig, figures, "lqr_band_tradeoff")
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit("usage: lqr.py DATA_DIR FIGURES_DIR")
+    data, figures = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+    band_runs = []
+    for run in ("distributed", "distributed-unit-max", "point", "collocated"):
+        folder = data / run
+        if not (folder / "summary.json").exists():
+            continue
+        plot_response(folder, run, figures)
+        if (folder / "gain_blocks.csv").exists():
+            plot_distributed_gains(folder, run, figures)
+        if (folder / "gain_profiles.csv").exists() and run == "point":
+            plot_point_profiles(folder, run, figures)
+        if (folder / "scale_sweep.csv").exists():
+            plot_scale_sweep(folder, run, figures)
+        if (folder / "band_tradeoff.csv").exists():
+            band_runs.append((run, folder))
+    if band_runs:
+        plot_band_tradeoff(band_runs, figures)
+
+
+if __name__ == "__main__":
+    main()
