@@ -102,6 +102,63 @@ def fem_validation_table():
     ])
 
 
+# ---------------------------------------------------------------- control studies (Sec. 3.4)
+LQR_RUNS = (("distributed", "LQR, distributed (3.4.1)"),
+            ("distributed-unit-max", "LQR, distributed, unit-max modes"),
+            ("point", "LQR, point forces (3.4.2)"),
+            ("collocated", "collocated velocity feedback (3.4.3)"))
+
+
+def lqr_performance_table():
+    body = []
+    for run, label in LQR_RUNS:
+        s = summary(f"lqr/{run}")
+        are = s.get("are", {})
+        settling = s.get("settling_time_s")
+        body.append([label, fmt(s["J"], 4), "–" if settling is None else fmt(settling, 3),
+                     fmt(s["closed_loop_max_real"], 4), fmt(s["slowest_mode_damping"], 2),
+                     fmt(s["peak_control_effort"], 3),
+                     fmt(are["relative_residual"], 2) if are else "–"])
+    open_loop = summary("lqr/distributed")["open_loop"]
+    body.append(["open loop", "–", "not within the horizon" if open_loop["settling_time_s"] is None
+                 else fmt(open_loop["settling_time_s"], 3),
+                 fmt(open_loop["closed_loop_max_real"], 3), "5e-5", "0", "–"])
+    return table(["controller", "J", "1% energy settling (s)", "max Re λ (1/s)",
+                  "slowest-mode damping", "peak effort (N, N·m)", "CARE residual"], body)
+
+
+def collocated_table():
+    s = summary("lqr/collocated")
+    best = s.get("best_scale")
+    best_scale = best["scale"] if isinstance(best, dict) else best
+    best_ratio = s.get("best_J_ratio_to_lqr", best.get("J_ratio_to_lqr") if isinstance(best, dict) else None)
+    rows_ = [["inherited gains g_i (N·s/m)", ", ".join(fmt(g, 4) for g in s["gains"])],
+             ["J_collocated / J_LQR", fmt(s["J_ratio_to_lqr"], 4)]]
+    if best_scale is not None:
+        rows_.append(["best single scale s of g", fmt(best_scale, 4)])
+    if best_ratio is not None:
+        rows_.append(["J(s·g) / J_LQR at the best s", fmt(best_ratio, 4)])
+    return table(["quantity", "value"], rows_)
+
+
+def band_tradeoff_table():
+    runs = [("distributed", "distributed"), ("distributed-unit-max", "distributed, unit-max"),
+            ("point", "point")]
+    columns = {}
+    widths = []
+    for run, label in runs:
+        for entry in summary(f"lqr/{run}")["band_tradeoff"]:
+            k = entry["half_width"]
+            if k not in widths:
+                widths.append(k)
+            ratio = entry["J_ratio_to_lqr"]
+            columns[(label, k)] = (fmt(ratio, 4) if entry["stabilizing"] and ratio is not None
+                                   else f"unstable (max Re λ = {fmt(entry['closed_loop_max_real'], 3)})")
+    return table(["band half-width k (nodes)"] + [label for _, label in runs],
+                 [[str(k)] + [columns.get((label, k), "–") for _, label in runs]
+                  for k in sorted(widths)])
+
+
 # ---------------------------------------------------------------- Riccati benchmark (issue 5)
 def load_benchmark(path):
     """{(method, scenario, elements): benchmark entry} from Google Benchmark JSON."""

@@ -1,12 +1,19 @@
-// A research program linking the installed beamlqr: prints the first clamped-clamped
-// root and fails unless it matches the published value 4.730040744862704.
+// The paper's 50-element point-actuator LQR (Sec. 3.4.2) and the collocated controller
+// that inherits its gains (Sec. 3.4.3), from research code linking the installed beamlqr.
 #include <beamlqr/beamlqr.hpp>
-#include <cmath>
 #include <iostream>
 
 int main() {
-  const double k1 = beamlqr::analytic::clamped_clamped_root(1);
-  std::cout.precision(17);
-  std::cout << "k_1 = " << k1 << "\n";
-  return std::abs(k1 - 4.730040744862704) <= 4e-15 * k1 ? 0 : 1;
+  namespace st = beamlqr::studies;
+  st::BeamStudyOptions options;  // Table 1 beam, 50 elements, all modes
+  options.scenario = st::LqrScenario::Point;  // forces at L/3, L/2, 2L/3; Q, R of eq. 45
+  const st::BeamStudy study = st::make_beam_study(options);
+  const st::LqrProblem& p = study.problem;
+  const beamlqr::control::CareResult lqr = beamlqr::control::lqr(p.A, p.B, p.Q, p.R);
+  const st::NodalGains nodal = st::nodal_gains(lqr.gain, study.modal, study.model.mass());
+  const Eigen::VectorXd g = st::inherited_collocated_gains(nodal.velocity, study.nodal_input);
+  std::cout << "CARE relative residual " << lqr.relative_residual << "\n"
+            << "J_LQR = " << p.x0.dot(lqr.P * p.x0) << "\n"
+            << "collocated gains (N s/m): " << g.transpose() << "\n";
+  return lqr.relative_residual < 1e-14 && (g.array() > 0).all() ? 0 : 1;
 }

@@ -1,6 +1,14 @@
 # Installs the build tree into a temporary prefix, configures and builds the consumer
 # project against it with find_package(beamlqr CONFIG REQUIRED), and runs the program.
 file(REMOVE_RECURSE ${WORK_DIR})
+
+# The README's example is this program, verbatim: it cannot rot.
+file(READ ${CONSUMER_SOURCE_DIR}/main.cpp example)
+file(READ ${CONSUMER_SOURCE_DIR}/../../README.md readme)
+string(FIND "${readme}" "${example}" found)
+if(found EQUAL -1)
+  message(FATAL_ERROR "README.md no longer contains tests/consumer/main.cpp verbatim")
+endif()
 set(prefix ${WORK_DIR}/prefix)
 
 function(run_step)
