@@ -37,8 +37,8 @@ beamlqr_add_test_executable(analysis_tests
 # control itself never depends on fem.
 beamlqr_add_test_executable(control_tests
   SOURCES control/care_test.cpp control/care_reference_test.cpp control/lyapunov_test.cpp
-          control/lqr_test.cpp
-  LIBS beamlqr::control beamlqr::studies Boost::headers quadmath)
+          control/lqr_test.cpp control/modal_kernel_gains_test.cpp
+  LIBS beamlqr::control beamlqr::studies beamlqr::analytic Boost::headers quadmath)
 
 beamlqr_add_test_executable(studies_tests
   SOURCES studies/nodal_gains_test.cpp studies/collocated_controller_test.cpp

@@ -5,7 +5,7 @@
 
 int main() {
   namespace st = beamlqr::studies;
-  st::BeamStudyOptions options;  // Table 1 beam, 50 elements, all modes
+  st::BeamStudyOptions options;               // Table 1 beam, 50 elements, all modes
   options.scenario = st::LqrScenario::Point;  // forces at L/3, L/2, 2L/3; Q, R of eq. 45
   const st::BeamStudy study = st::make_beam_study(options);
   const st::LqrProblem& p = study.problem;
