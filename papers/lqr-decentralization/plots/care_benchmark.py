@@ -11,10 +11,9 @@ import json
 import pathlib
 import sys
 
-import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import save
 
 SCENARIOS = {0: "distributed actuators (Sec. 3.4.1)", 1: "point forces (Sec. 3.4.2)"}
 LABELS = {
@@ -97,9 +96,7 @@ def plot(series, figures, quantity):
         axis.grid(True, which="both", alpha=0.3)
         axis.legend(fontsize=8)
     figure.tight_layout()
-    for suffix in ("png", "svg"):
-        figure.savefig(figures / f"care_benchmark_{quantity}.{suffix}", dpi=150)
-    plt.close(figure)
+    save(figure, figures, f"care_benchmark_{quantity}")
 
 
 def main(argv):
