@@ -24,7 +24,12 @@ endfunction()
 
 beamlqr_add_module(core
   SOURCES src/core/error.cpp
-  PUBLIC_LIBS Eigen3::Eigen)
+  PUBLIC_LIBS Eigen3::Eigen LAPACK::LAPACK)
+# Eigen's dense products, triangular solves and the blocked parts of its LU hand their work
+# to BLAS (OpenBLAS on Debian): 7x faster at the Hamiltonian orders of the beam than Eigen's
+# portable kernels (bench_eigen_kernels vs bench_eigen_kernels_blas). PUBLIC, so that every
+# translation unit - library, tests, apps, a consumer's - instantiates Eigen the same way.
+target_compile_definitions(beamlqr_core PUBLIC EIGEN_USE_BLAS)
 
 beamlqr_add_module(io
   SOURCES src/io/number_format.cpp src/io/csv_table.cpp src/io/atomic_output_directory.cpp

@@ -130,7 +130,7 @@ TEST_CASE("inverse Lyapunov operator norm estimate", "[lyapunov]") {
   }
   const double exact = Eigen::JacobiSVD<MatrixXd>(images).singularValues()(0);
   const double estimate = solver.inverse_operator_norm_estimate();
-  // A lower bound (power method), and a close one after four steps on these matrices.
+  // A lower bound (power method), and a close one after the default two steps here.
   CHECK(estimate <= exact * (1 + 64 * kEpsilon));
   CHECK(estimate >= 0.5 * exact);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -137,25 +138,62 @@ Residual riccati_residual(const Matrix& A, const Matrix& Bt, const Matrix& Q, co
       "there is not stabilizable by B or not detectable through Q)");
 }
 
+// Solves Ac^T X + X Ac + R = 0 for the closed loop Ac = A - G P0 at a method's solution P0,
+// from a quasi-triangular T and a basis V with Ac V = V T: with Y = V^T X V the equation is
+// T^T Y + Y T = -V^T R V, Bartels-Stewart on T (Bartels & Stewart 1972). V is either the
+// orthogonal Schur vectors of Ac, or U11 of the Hamiltonian's ordered Schur form, for which
+// A U11 - G U21 = U11 T11 makes Ac = U11 T11 U11^-1 at P0 = U21 U11^-1 (Laub 1979), so that
+// the Schur method's refinement needs no factorization of its own.
+class ClosedLoopLyapunov {
+ public:
+  static ClosedLoopLyapunov orthogonal(Matrix T, Matrix U) {
+    return ClosedLoopLyapunov(std::move(T), std::move(U), {});
+  }
+  /// Ac = V T V^-1, given V^-1 (V well conditioned: U11 of the balanced Hamiltonian).
+  static ClosedLoopLyapunov similar(Matrix T, Matrix V, Matrix V_inverse) {
+    return ClosedLoopLyapunov(std::move(T), std::move(V), std::move(V_inverse));
+  }
+
+  /// X with Ac^T X + X Ac + R = 0 (R symmetric): X = V^-T Y V^-1.
+  /// @throws beamlqr::NumericalError if lambda_i + lambda_j ~ 0 for eigenvalues of T.
+  [[nodiscard]] Matrix solve(const Matrix& R) const {
+    Matrix Y = -symmetric_part(basis_.transpose() * R * basis_);
+    solve_quasi_triangular_lyapunov<double>(schur_form_, Y);
+    if (!basis_inverse_) return symmetric_part(basis_ * Y * basis_.transpose());
+    return symmetric_part(basis_inverse_->transpose() * Y * *basis_inverse_);
+  }
+
+ private:
+  ClosedLoopLyapunov(Matrix T, Matrix V, std::optional<Matrix> V_inverse)
+      : schur_form_(std::move(T)), basis_(std::move(V)), basis_inverse_(std::move(V_inverse)) {}
+
+  static Matrix symmetric_part(const Matrix& M) { return (M + M.transpose()) / 2.0; }
+
+  Matrix schur_form_;
+  Matrix basis_;
+  std::optional<Matrix> basis_inverse_;  // empty: V orthogonal, V^-1 = V^T
+};
+
 struct MethodSolution {
   Matrix P;
   int iterations = 0;
   ComputationInfo info = ComputationInfo::Success;
+  std::optional<ClosedLoopLyapunov> closed_loop;  // the Schur method's, for refinement
 };
 
 MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q) {
   const Eigen::Index n = A.rows();
   Matrix H(2 * n, 2 * n);
   H << A, -G, -Q, -A.transpose();
-  const detail::RealSchurForm schur = detail::real_schur(H, detail::SchurOrdering::StableFirst);
+  detail::RealSchurForm schur = detail::real_schur(H, detail::SchurOrdering::StableFirst);
   if (schur.leading_selected != n) {
     throw_no_stabilizing_solution(
         std::to_string(schur.leading_selected) +
         " Hamiltonian eigenvalues have Re < 0, not n = " + std::to_string(n));
   }
-  const Matrix U11 = schur.schur_vectors.topLeftCorner(n, n);
+  Matrix U11 = schur.schur_vectors.topLeftCorner(n, n);
   const Matrix U21 = schur.schur_vectors.bottomLeftCorner(n, n);
-  const Eigen::PartialPivLU<Matrix> lu(U11.transpose());
+  Eigen::PartialPivLU<Matrix> lu(U11.transpose());
   // U11 is invertible exactly when the stable subspace is a graph [I; P]; rcond below eps
   // means it is not, to working precision.
   if (!(lu.rcond() > kEpsilon)) {
@@ -164,6 +202,11 @@ MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q)
   }
   MethodSolution solution;
   solution.P = lu.solve(U21.transpose()).transpose();
+  // U11^-1 explicitly: the refinement and the condition estimate apply it many times, and
+  // its rounding (~ eps rcond^-1, relative) only reaches P through the small correction.
+  Matrix U11_inverse = lu.inverse().transpose();
+  solution.closed_loop = ClosedLoopLyapunov::similar(schur.schur_form.topLeftCorner(n, n),
+                                                     std::move(U11), std::move(U11_inverse));
   return solution;
 }
 
@@ -246,28 +289,39 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
   Matrix P = (solution.P + solution.P.transpose()) / 2.0;
   if (!P.allFinite()) throw_no_stabilizing_solution("the computed solution is not finite");
 
-  // Newton-Kleinman: (A - G P)^T X + X (A - G P) = -Res(P), P <- P + X (Kleinman 1968).
-  const Eigen::VectorXd d_inverse = d.cwiseInverse();
-  Residual residual = riccati_residual(A, Bt, Q, P, d_inverse);
   // An unconverged iterate is returned as it is, with its status: refining it would hide
   // the iteration limit, and it need not be stabilizing.
   const bool converged = solution.info == ComputationInfo::Success;
+
+  // Newton-Kleinman: (A - G P)^T X + X (A - G P) = -Res(P), P <- P + X (Kleinman 1968),
+  // with the operator frozen at the method's P0 (simplified Newton): the steps share one
+  // factorization - the Schur method's comes with the Hamiltonian's Schur form - and
+  // converge linearly at the rate ~ ||Omega^-1|| ||G|| ||P - P0||, far below the 1/4 of the
+  // floor test because P0 is already accurate.
+  const Eigen::VectorXd d_inverse = d.cwiseInverse();
+  Residual residual = riccati_residual(A, Bt, Q, P, d_inverse);
+  std::optional<ClosedLoopLyapunov>& refinement_operator = solution.closed_loop;
   for (int step = 0; converged && step < options.max_refinement_steps &&
                      residual.merit() > options.refinement_target;
        ++step) {
-    const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
-    if (!closed_loop.allFinite()) break;
     Matrix correction;
     try {
-      correction = make_lyapunov_solver(closed_loop).solve(residual.matrix);
+      if (!refinement_operator) {
+        const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
+        if (!closed_loop.allFinite()) break;
+        detail::RealSchurForm schur = detail::real_schur(closed_loop, detail::SchurOrdering::None);
+        refinement_operator = ClosedLoopLyapunov::orthogonal(std::move(schur.schur_form),
+                                                             std::move(schur.schur_vectors));
+      }
+      correction = refinement_operator->solve(residual.matrix);
     } catch (const NumericalError&) {
       break;  // P is not stabilizing enough to refine; the pole check below decides.
     }
     const Matrix candidate = P + correction;
     Residual candidate_residual = riccati_residual(A, Bt, Q, candidate, d_inverse);
     if (!(candidate_residual.merit() < residual.merit())) break;
-    // Newton-Kleinman converges quadratically: a step that gains less than a factor of 4
-    // has reached the round-off floor, and further steps only cost time.
+    // A step that gains less than a factor of 4 has reached the round-off floor, and
+    // further steps only cost time.
     const bool at_floor = candidate_residual.merit() > 0.25 * residual.merit();
     P = candidate;
     residual = std::move(candidate_residual);
@@ -275,7 +329,9 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
     if (at_floor) break;
   }
 
-  // A - B F = D (A~ - G~ P~) D^-1: the poles are those of the balanced closed loop.
+  // A - B F = D (A~ - G~ P~) D^-1: the poles are those of the balanced closed loop, of the
+  // P returned (a Hamiltonian eigenvalue at the imaginary axis shows here as a pole with
+  // Re >= 0 exactly, where the ordered Schur form could have put it at -1e-16).
   const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
   if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
   // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).

@@ -29,18 +29,29 @@ Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::Matri
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     bool changed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
-      // Entries of H~ that grow with d_i (column i of A, Q) and shrink with it (row i of
-      // A, G); the diagonal of A is invariant.
-      const double growing = d(i) * (a.col(i).dot(d_inverse) + q.col(i).dot(d)) - a(i, i);
+      // The entries of H~ that involve index i, in F(d) = sum |A~| + the upper triangles of
+      // |Q~| and |G~|: off the diagonal they grow (column i of A, Q) or shrink (row i of A,
+      // column i of G) like d_i; the diagonal of Q~ grows like d_i^2 and that of G~ shrinks
+      // like d_i^-2; the diagonal of A is invariant. Modelling each power exactly makes
+      // every accepted step decrease F, so that the sweeps cannot cycle.
+      const double q_diagonal = q(i, i) * d(i) * d(i);
+      const double g_diagonal = g(i, i) * d_inverse(i) * d_inverse(i);
+      const double growing =
+          d(i) * (a.col(i).dot(d_inverse) + q.col(i).dot(d)) - a(i, i) - q_diagonal;
       const double shrinking =
-          d_inverse(i) * (a_transpose.col(i).dot(d) + g.col(i).dot(d_inverse)) - a(i, i);
-      if (!(growing > 0.0) || !(shrinking > 0.0)) continue;
-      const int step = static_cast<int>(std::lround(0.5 * std::log2(shrinking / growing)));
+          d_inverse(i) * (a_transpose.col(i).dot(d) + g.col(i).dot(d_inverse)) - a(i, i) -
+          g_diagonal;
+      const double grow_total = growing + q_diagonal, shrink_total = shrinking + g_diagonal;
+      if (!(grow_total > 0.0) || !(shrink_total > 0.0)) continue;
+      const int step = static_cast<int>(std::lround(0.5 * std::log2(shrink_total / grow_total)));
       const int clamped =
           std::max(-kMaxExponent - exponent(i), std::min(kMaxExponent - exponent(i), step));
       if (clamped == 0) continue;
       const double factor = std::ldexp(1.0, clamped);
-      if (!(growing * factor + shrinking / factor < 0.95 * (growing + shrinking))) continue;
+      const double before = grow_total + shrink_total;
+      const double after = growing * factor + q_diagonal * factor * factor + shrinking / factor +
+                           g_diagonal / (factor * factor);
+      if (!(after < 0.95 * before)) continue;
       exponent(i) += clamped;
       d(i) = std::ldexp(1.0, exponent(i));
       d_inverse(i) = std::ldexp(1.0, -exponent(i));

@@ -11,10 +11,6 @@ void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* w
              const int* lwork, int* info);
 void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
              const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_length);
-void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
-            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
-            const double* beta, double* c, const int* ldc, std::size_t transa_length,
-            std::size_t transb_length);
 void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
              double* rcond, double* work, int* iwork, int* info, std::size_t norm_length);
 }
@@ -77,13 +73,18 @@ bool LapackDoublingKernels::log_abs_determinant(Eigen::MatrixXd& matrix, double&
 void LapackDoublingKernels::multiply(const Eigen::Ref<const Eigen::MatrixXd>& X, bool transpose_x,
                                      const Eigen::Ref<const Eigen::MatrixXd>& Y, double beta,
                                      Eigen::Ref<Eigen::MatrixXd> C) const {
-  const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols());
-  const int k = static_cast<int>(Y.rows());
-  const int ldx = static_cast<int>(X.outerStride()), ldy = static_cast<int>(Y.outerStride());
-  const int ldc = static_cast<int>(C.outerStride());
-  const double alpha = 1.0;
-  dgemm_(transpose_x ? "T" : "N", "N", &m, &n, &k, &alpha, X.data(), &ldx, Y.data(), &ldy, &beta,
-         C.data(), &ldc, 1, 1);
+  // Eigen hands the product to BLAS dgemm (EIGEN_USE_BLAS, lib/CMakeLists.txt). beta = 0
+  // overwrites C without reading it (as dgemm does), so that stale NaNs cannot survive.
+  if (beta == 0.0) {
+    C.setZero();
+  } else {
+    C *= beta;
+  }
+  if (transpose_x) {
+    C.noalias() += X.transpose() * Y;
+  } else {
+    C.noalias() += X * Y;
+  }
 }
 
 }  // namespace beamlqr::control::detail

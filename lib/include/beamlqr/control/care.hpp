@@ -43,9 +43,12 @@ struct CareOptions {
   /// Refine while the relative residual, in the caller's or in the balanced coordinates,
   /// exceeds this; a step that reduces neither is discarded and ends the refinement, a step
   /// that reduces it less than 4-fold (the round-off floor) is kept and ends it.
-  /// The default, one unit roundoff, makes one Newton step the rule: a residual of a few
-  /// eps can still leave small entries of P (and of the gain) with errors of ~100 eps.
-  double refinement_target = std::numeric_limits<double>::epsilon();
+  /// The default, four unit roundoffs, is the floor of the residual's own evaluation (each
+  /// of its terms carries a relative rounding error of order eps; on the beam models the
+  /// floor is 1.1-1.3 eps): it makes one Newton step the rule, which matters - a residual of
+  /// 1e-13 can leave small entries of P (and of the gain) with errors of ~100 eps - while a
+  /// second step would change P by one rounding (3.6e-16 relative at 50 elements).
+  double refinement_target = 4.0 * std::numeric_limits<double>::epsilon();
   bool estimate_condition = true;  ///< fill condition_estimate and forward_error_estimate
 };
 

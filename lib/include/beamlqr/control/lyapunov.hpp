@@ -27,8 +27,10 @@ namespace beamlqr::control {
 template <class Scalar>
 void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& T,
                                      Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& C) {
-  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  using std::abs;
+  // Blocks of at most 2 x 2 and their Kronecker systems of order <= 4 live on the stack.
+  using Block = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
+  using Kronecker = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+  using KroneckerVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 4, 1>;
   const Eigen::Index n = T.rows();
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1> start(n + 1);
   Eigen::Index blocks = 0;
@@ -37,40 +39,38 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
     k += (k + 1 < n && T(k + 1, k) != Scalar(0)) ? 2 : 1;
   }
   start(blocks) = n;
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Tt = T.transpose();
   // A block pair whose Kronecker matrix has a pivot below this is treated as singular: it
   // is the perturbation of lambda_i + lambda_j that rounding T's entries alone can produce
   // (LAPACK dtrsyl's smin; dtrsyl perturbs such pivots, we report them).
   const Scalar t_norm = T.cwiseAbs().maxCoeff();
   const Scalar singular_pivot = std::numeric_limits<Scalar>::epsilon() * (t_norm > 0 ? t_norm : 1);
+  // Column block j of T^T Y + Y T = C, rows i >= j (Y_kj = Y_jk^T for k < j is known):
+  //   T_ii^T Y_ij + Y_ij T_jj = C_ij - sum_{l<j} Y_il T_lj - sum_{k<i} T_ki^T Y_kj.
+  // The terms with l < j or k < j only involve solved columns and are applied to the whole
+  // column block as two products; the terms with j <= k < i are applied right-looking, as
+  // each Y_kj is solved.
   for (Eigen::Index bj = 0; bj < blocks; ++bj) {
-    const Eigen::Index cj = start(bj), sj = start(bj + 1) - cj;
-    // Contribution of the solved columns 0..cj-1 (the terms Y_il T_lj, l < j).
+    const Eigen::Index cj = start(bj), sj = start(bj + 1) - cj, below = n - cj;
     if (cj > 0) {
-      C.block(cj, cj, n - cj, sj).noalias() -= C.block(cj, 0, n - cj, cj) * T.block(0, cj, cj, sj);
+      C.block(cj, cj, below, sj).noalias() -= C.block(cj, 0, below, cj) * T.block(0, cj, cj, sj);
+      C.block(cj, cj, below, sj).noalias() -=
+          T.block(0, cj, cj, below).transpose() * C.block(0, cj, cj, sj);
     }
+    const Block Tjj = T.block(cj, cj, sj, sj);
     for (Eigen::Index bi = bj; bi < blocks; ++bi) {
       const Eigen::Index ri = start(bi), si = start(bi + 1) - ri;
-      Matrix rhs = C.block(ri, cj, si, sj);
-      // Terms T_ki^T Y_kj for cj <= k < ri (rows above cj were folded in by symmetry).
-      if (ri > cj) {
-        rhs.noalias() -= T.block(cj, ri, ri - cj, si).transpose() * C.block(cj, cj, ri - cj, sj);
-      }
-      // Contributions of rows above cj: T_ki^T Y_kj for k < cj, with Y_kj = Y_jk^T known.
-      if (cj > 0) {
-        rhs.noalias() -= T.block(0, ri, cj, si).transpose() * C.block(0, cj, cj, sj);
-      }
       // Kronecker system (I (x) T_ii^T + T_jj^T (x) I) vec(Y_ij) = vec(rhs).
       const Eigen::Index m = si * sj;
-      Matrix kron = Matrix::Zero(m, m);
+      Kronecker kron = Kronecker::Zero(m, m);
       for (Eigen::Index q = 0; q < sj; ++q) {
         for (Eigen::Index p = 0; p < si; ++p) {
           for (Eigen::Index pp = 0; pp < si; ++pp)
             kron(q * si + p, q * si + pp) += T(ri + pp, ri + p);
-          for (Eigen::Index qq = 0; qq < sj; ++qq)
-            kron(q * si + p, qq * si + p) += T(cj + qq, cj + q);
+          for (Eigen::Index qq = 0; qq < sj; ++qq) kron(q * si + p, qq * si + p) += Tjj(qq, q);
         }
       }
-      Eigen::FullPivLU<Matrix> lu(kron);
+      const Eigen::FullPivLU<Kronecker> lu(kron);
       const Scalar min_pivot = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
       if (!(min_pivot > singular_pivot)) {
         std::ostringstream message;
@@ -79,17 +79,24 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
                 << bi << ", " << bj << ")";
         throw NumericalError(message.str());
       }
-      Eigen::Matrix<Scalar, Eigen::Dynamic, 1> vec_rhs(m);
+      KroneckerVector vec_rhs(m);
       for (Eigen::Index q = 0; q < sj; ++q)
-        for (Eigen::Index p = 0; p < si; ++p) vec_rhs(q * si + p) = rhs(p, q);
-      const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> y = lu.solve(vec_rhs);
-      for (Eigen::Index q = 0; q < sj; ++q) {
-        for (Eigen::Index p = 0; p < si; ++p) {
-          C(ri + p, cj + q) = y(q * si + p);
-          C(cj + q, ri + p) = y(q * si + p);
-        }
-      }
+        for (Eigen::Index p = 0; p < si; ++p) vec_rhs(q * si + p) = C(ri + p, cj + q);
+      const KroneckerVector y = lu.solve(vec_rhs);
+      Block Yij(si, sj);
+      for (Eigen::Index q = 0; q < sj; ++q)
+        for (Eigen::Index p = 0; p < si; ++p) Yij(p, q) = y(q * si + p);
+      C.block(ri, cj, si, sj) = Yij;
+      // Rank-si update of the rest of the column block, as contiguous axpys on columns of
+      // T^T (a 2 x 2 right factor is too small for a dgemm call to pay).
+      const Eigen::Index next = ri + si, rest = n - next;
+      for (Eigen::Index q = 0; q < sj && rest > 0; ++q)
+        for (Eigen::Index p = 0; p < si; ++p)
+          C.col(cj + q).segment(next, rest) -= Yij(p, q) * Tt.col(ri + p).segment(next, rest);
     }
+    // Mirror the solved column block into the row block (Y symmetric).
+    C.block(cj, cj + sj, sj, below - sj) = C.block(cj + sj, cj, below - sj, sj).transpose();
+    if (sj == 2) C(cj, cj + 1) = C(cj + 1, cj);
   }
 }
 
@@ -122,11 +129,12 @@ template <class Scalar>
 /// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for the Lyapunov operator
 /// Omega(X) = A^T X + X A on symmetric matrices in the Frobenius norm, from the real Schur
 /// form T of A alone (the norm is the same in Schur coordinates, U being orthogonal), by
-/// `iterations` steps of the power method on Omega^-* Omega^-1; each step costs two
-/// quasi-triangular solves.
+/// `iterations` steps of the power method on Omega^-* Omega^-1 (2 iterations - Omega^-1,
+/// Omega^-*, Omega^-1: three quasi-triangular solves - come within 15% of the converged
+/// value on the beam models; the first Omega^-1 alone, from a generic start, can be 50x low).
 template <class Scalar>
 [[nodiscard]] Scalar lyapunov_inverse_norm_estimate(
-    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& schur_form, int iterations = 4) {
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& schur_form, int iterations = 2) {
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   const Eigen::Index n = schur_form.rows();
   const Matrix flipped_form = schur_form.transpose().reverse();
@@ -138,6 +146,7 @@ template <class Scalar>
     solve_quasi_triangular_lyapunov<Scalar>(schur_form, Y);
     const Scalar y_norm = Y.norm();
     if (y_norm > estimate) estimate = y_norm;
+    if (k + 1 == iterations) break;  // the adjoint step would only start another iteration
     Matrix flipped = (Y / y_norm).reverse();
     solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
     X = flipped.reverse();
@@ -211,7 +220,7 @@ class LyapunovSolverT {
 
   /// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for the Lyapunov operator
   /// Omega(X) = A^T X + X A: lyapunov_inverse_norm_estimate on the Schur form T.
-  [[nodiscard]] Scalar inverse_operator_norm_estimate(int iterations = 4) const {
+  [[nodiscard]] Scalar inverse_operator_norm_estimate(int iterations = 2) const {
     return lyapunov_inverse_norm_estimate<Scalar>(schur_form_, iterations);
   }
 
