@@ -247,6 +247,43 @@ TEST_CASE("Unit-maximum normalisation scales the same shapes", "[fem]") {
   }
 }
 
+TEST_CASE("Mirror-symmetric modes take the sign of their leftmost peak", "[fem]") {
+  // Clamped-clamped modes are symmetric or antisymmetric about mid-span: the largest |w|
+  // sits at mirror nodes, equal to rounding. The convention (the leftmost peak is positive)
+  // must decide, not the rounding, or the paper's modal initial condition changes with the
+  // BLAS.
+  const BeamModel model(with_elements(50));
+  const ModalModel modal = compute_modal_model(model);
+  const std::vector<int>& global = model.free_dof_indices();
+  for (Eigen::Index mode = 0; mode < 15; ++mode) {
+    CAPTURE(mode);
+    double largest = 0.0;
+    for (Eigen::Index r = 0; r < modal.shapes.rows(); ++r)
+      if (global[static_cast<std::size_t>(r)] % 2 == 0)
+        largest = std::max(largest, std::abs(modal.shapes(r, mode)));
+    // The first deflection entry at the largest magnitude (to 1e-9: the mirror entries
+    // agree to ~1e-12 here, distinct peaks differ by far more) is positive; its mirror
+    // partner has the sign of the mode's symmetry, or the peak is the mid-span node of a
+    // symmetric mode.
+    Eigen::Index first = -1, mirror = -1;
+    for (Eigen::Index r = 0; r < modal.shapes.rows(); ++r) {
+      if (global[static_cast<std::size_t>(r)] % 2 != 0) continue;
+      if (std::abs(modal.shapes(r, mode)) < (1 - 1e-9) * largest) continue;
+      (first < 0 ? first : mirror) = r;
+    }
+    REQUIRE(first >= 0);
+    CHECK(modal.shapes(first, mode) > 0.0);
+    const double symmetry = (mode % 2 == 0) ? 1.0 : -1.0;  // modes 1, 3, ... symmetric
+    if (mirror < 0) {
+      CHECK(symmetry == 1.0);
+      CHECK(global[static_cast<std::size_t>(first)] == 50);  // w at node 25 of 0..50
+    } else {
+      CHECK(modal.shapes(mirror, mode) ==
+            Approx(symmetry * modal.shapes(first, mode)).epsilon(1e-9));
+    }
+  }
+}
+
 TEST_CASE("Keeping the first m modes returns the lowest m", "[fem]") {
   const BeamModel model(with_elements(10));
   const ModalModel all = compute_modal_model(model);

@@ -15,17 +15,22 @@ namespace {
 // Index of the largest |w| among the deflection DOFs of `shape` (the first on ties).
 Eigen::Index largest_deflection(const BeamModel& model,
                                 const Eigen::Ref<const Eigen::VectorXd>& shape) {
-  Eigen::Index best = -1;
-  double best_magnitude = -1.0;
   const std::vector<int>& global = model.free_dof_indices();
-  for (Eigen::Index i = 0; i < shape.size(); ++i) {
-    if (global[static_cast<std::size_t>(i)] % 2 != 0) continue;  // a slope DOF
-    if (std::abs(shape(i)) > best_magnitude) {
-      best_magnitude = std::abs(shape(i));
-      best = i;
-    }
-  }
-  return best;
+  const auto is_deflection = [&global](Eigen::Index i) {
+    return global[static_cast<std::size_t>(i)] % 2 == 0;  // odd global DOFs are slopes
+  };
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < shape.size(); ++i)
+    if (is_deflection(i)) largest = std::max(largest, std::abs(shape(i)));
+  // Symmetric and antisymmetric modes of the uniform beam have their largest |w| at mirror
+  // nodes, equal up to the eigenvector's rounding (~1e-12 relative): the leftmost entry
+  // within 1e-6 of the largest decides, so that the sign - and with it the paper's modal
+  // initial condition - does not depend on how the BLAS rounds.
+  constexpr double kTieTolerance = 1e-6;
+  for (Eigen::Index i = 0; i < shape.size(); ++i)
+    if (is_deflection(i) && largest > 0.0 && std::abs(shape(i)) >= (1.0 - kTieTolerance) * largest)
+      return i;
+  return -1;
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ struct ModalModel {
 /// elements: 6.6e-10 against 4.2e-8 for omega_1). The price is paid by the top of the mesh's
 /// spectrum, relative error ~ n eps omega_i^2 / omega_1^2, where the discretisation error is
 /// O(1) anyway. Each shape is renormalised from its computed phi^T M phi and signed so that
-/// its largest |w| is positive (UnitMaximum: divided by that entry, which becomes exactly 1).
+/// its largest |w| is positive - the leftmost one where mirror nodes tie (symmetric and
+/// antisymmetric modes) - (UnitMaximum: divided by that entry, which becomes exactly 1).
 /// Dense O(n^3): fine up to a few thousand DOFs.
 /// @throws std::invalid_argument if a mode has no nodal deflection (one pinned-pinned element).
 /// @throws std::invalid_argument unless options.modes is -1 or in 1..free DOFs.
