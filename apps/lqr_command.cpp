@@ -41,9 +41,13 @@ namespace {
 
 // Dense O(n^3) in the 4 N_e states: 400 elements take tens of seconds.
 constexpr int kMaxElements = 400;
-// Deflection histories are written at this many times (the energy at every
-// sample).
-constexpr int kDeflectionSamples = 201;
+// Nodal deflection of every node over the first kDeflectionWindow seconds at
+// kDeflectionWindowSamples times (a 50 us step: ~60 samples per period of mode 15,
+// the fastest the initial condition excites, 2.96 ms at 50 elements); over the
+// whole horizon, the envelope over the nodes at every sample. A plot of every node
+// at a step coarser than the periods would show aliasing, not the beam.
+constexpr double kDeflectionWindow = 0.05;
+constexpr int kDeflectionWindowSamples = 1001;
 // GSL rk8pd cross-check window and its per-step tolerances (sim::OdeOptions):
 // the explicit stepper is limited by omega_max h, so the window is short.
 constexpr double kCrossCheckWindow = 0.02;
@@ -129,11 +133,13 @@ io::CsvTable distance_table() {
   return io::CsvTable({"gain", "distance_nodes", "mean_abs", "max_abs"});
 }
 
-// Time histories: energy (every sample), control effort, nodal deflection
-// (downsampled).
+// Time histories: energy and control effort at every sample, the deflection
+// envelope over the nodes at every sample, every node's deflection in the window.
 void write_response(io::AtomicOutputDirectory &out, const studies::BeamStudy &study,
                     const studies::ClosedLoopResponse &closed,
                     const studies::ClosedLoopResponse &open,
+                    const studies::ClosedLoopResponse &closed_window,
+                    const studies::ClosedLoopResponse &open_window,
                     const std::optional<studies::ClosedLoopResponse> &saturated) {
   const Eigen::VectorXd &times = closed.trajectory.times;
   std::vector<std::string> energy_header{"t_s", "energy_closed_J", "energy_open_J"};
@@ -161,21 +167,31 @@ void write_response(io::AtomicOutputDirectory &out, const studies::BeamStudy &st
   out.write("control.csv", control.to_string());
 
   const int elements = study.model.parameters().elements;
+  io::CsvTable envelope({"t_s", "open_min_m", "open_max_m", "open_mid_m", "closed_min_m",
+                         "closed_max_m", "closed_mid_m"});
+  for (Eigen::Index k = 0; k < times.size(); ++k) {
+    std::vector<io::CsvCell> row{times(k)};
+    for (const auto *response : {&open, &closed}) {
+      const auto column = response->deflection.col(k);
+      row.insert(row.end(), {column.minCoeff(), column.maxCoeff(), column(elements / 2)});
+    }
+    envelope.add_row(std::move(row));
+  }
+  out.write("deflection_envelope.csv", envelope.to_string());
+
   std::vector<std::string> header{"t_s"};
   for (int node = 0; node <= elements; ++node) header.push_back("w_" + std::to_string(node) + "_m");
-  const Eigen::Index stride =
-      std::max<Eigen::Index>(1, (times.size() - 1) / (kDeflectionSamples - 1));
   auto deflection_csv = [&](const studies::ClosedLoopResponse &response) {
     io::CsvTable table(header);
-    for (Eigen::Index k = 0; k < times.size(); k += stride) {
-      std::vector<io::CsvCell> row{times(k)};
+    for (Eigen::Index k = 0; k < response.trajectory.times.size(); ++k) {
+      std::vector<io::CsvCell> row{response.trajectory.times(k)};
       for (int node = 0; node <= elements; ++node) row.emplace_back(response.deflection(node, k));
       table.add_row(std::move(row));
     }
     return table.to_string();
   };
-  out.write("deflection_closed.csv", deflection_csv(closed));
-  out.write("deflection_open.csv", deflection_csv(open));
+  out.write("deflection_closed.csv", deflection_csv(closed_window));
+  out.write("deflection_open.csv", deflection_csv(open_window));
   io::CsvTable nodes({"node", "x_m"});
   for (int node = 0; node <= elements; ++node)
     nodes.add_row({static_cast<double>(node), study.model.node_position(node)});
@@ -380,6 +396,13 @@ void run_lqr(const LqrOptions &options) {
   const Eigen::MatrixXd no_gain = Eigen::MatrixXd::Zero(gain.rows(), gain.cols());
   const studies::ClosedLoopResponse open =
       studies::simulate_linear_response(study, no_gain, response_options);
+  studies::ResponseOptions window_options = response_options;
+  window_options.horizon_s = std::min(kDeflectionWindow, options.horizon);
+  window_options.samples = kDeflectionWindowSamples;
+  const studies::ClosedLoopResponse closed_window =
+      studies::simulate_linear_response(study, gain, window_options);
+  const studies::ClosedLoopResponse open_window =
+      studies::simulate_linear_response(study, no_gain, window_options);
   std::optional<studies::ClosedLoopResponse> saturated;
   if (std::isfinite(options.saturation)) {
     saturated = studies::simulate_ode_response(study, gain, response_options, options.saturation);
@@ -424,7 +447,7 @@ void run_lqr(const LqrOptions &options) {
                             {"bound", bound},
                             {"agrees", difference <= bound}};
 
-  write_response(out, study, closed, open, saturated);
+  write_response(out, study, closed, open, closed_window, open_window, saturated);
   if (study_options.scenario == studies::LqrScenario::Distributed) {
     write_distributed_gains(out, study, nodal);
   } else {

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/run_command.hpp"
 
@@ -115,6 +117,30 @@ TEST_CASE("beamlqr lqr --scenario point: response, gain profiles, locality, "
   }
   // 3 actuators x 7 interior nodes of profile rows, plus the header.
   CHECK(line_count(slurp(dir / "gain_profiles.csv")) == 22);
+  // The envelope at every one of the 501 samples; every node in the 50 ms window
+  // at 1001 times (a 50 us step resolves the excited modes).
+  CHECK(line_count(slurp(dir / "deflection_envelope.csv")) == 502);
+  CHECK(line_count(slurp(dir / "deflection_closed.csv")) == 1002);
+  CHECK(line_count(slurp(dir / "deflection_open.csv")) == 1002);
+  {
+    std::istringstream envelope(slurp(dir / "deflection_envelope.csv"));
+    std::string line;
+    std::getline(envelope, line);  // header
+    int rows = 0;
+    while (std::getline(envelope, line)) {
+      std::vector<double> v;
+      std::istringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+      REQUIRE(v.size() == 7);
+      // min <= mid-span <= max, open loop then closed loop.
+      CHECK(v[1] <= v[3]);
+      CHECK(v[3] <= v[2]);
+      CHECK(v[4] <= v[6]);
+      CHECK(v[6] <= v[5]);
+      ++rows;
+    }
+    CHECK(rows == 501);
+  }
   fs::remove_all(dir);
 }
 

@@ -6,8 +6,9 @@ Usage: /usr/bin/python3 lqr.py DATA_DIR FIGURES_DIR
 DATA_DIR holds one folder per run of `beamlqr lqr --out DATA_DIR/<run>`: `distributed`,
 `point`, `collocated` and optionally `distributed-unit-max`. Each figure is drawn when its
 folder exists; PNG + SVG go to FIGURES_DIR:
-  lqr_<run>_response      (Figures 3, 5, 7) nodal deflection of every node, open loop and
-                          closed loop, the total mechanical energy (log scale) and max |u|;
+  lqr_<run>_response      (Figures 3, 5, 7) the band of nodal deflections over the horizon
+                          (open and closed loop), every node in the first 50 ms (resolved),
+                          the total mechanical energy (log scale) and max |u|;
   lqr_distributed_gains   (Figure 4, all eight blocks) heat maps of f_1z ... tau_2theta;
   lqr_point_profiles      (Figure 6) f_1z and f_2z along the beam for each point actuator;
   lqr_collocated_scale    J / J_LQR of the collocated controller against its gain scale;
@@ -32,27 +33,48 @@ def deflection_matrix(path):
 
 def plot_response(data, run, figures):
     summary = read_summary(data)
+    envelope = {name: np.array(values)
+                for name, values in read_columns(data / "deflection_envelope.csv").items()}
     t_open, w_open = deflection_matrix(data / "deflection_open.csv")
     t_closed, w_closed = deflection_matrix(data / "deflection_closed.csv")
     energy = read_columns(data / "energy.csv")
     control = read_columns(data / "control.csv")
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), constrained_layout=True)
     scale = 1e6  # micrometres
-    for ax, t, w, title in ((axes[0, 0], t_open, w_open, "open loop"),
-                            (axes[0, 1], t_closed, w_closed, "closed loop")):
-        for row in w:
-            ax.plot(t, scale * row, linewidth=0.5, color="tab:blue", alpha=0.35)
-        middle = w.shape[0] // 2
-        ax.plot(t, scale * w[middle], linewidth=1.0, color="black",
-                label=f"node {middle} (mid-span)")
-        ax.legend(loc="upper right")
-        ax.set_xlabel("time t (s)")
+    middle = w_closed.shape[0] // 2
+    # Whole horizon: the band between the smallest and largest nodal deflection at each
+    # sample (every node at a step coarser than the mode periods would alias).
+    ax = axes[0, 0]
+    t = envelope["t_s"]
+    for loop, color in (("open", "tab:blue"), ("closed", "tab:orange")):
+        ax.fill_between(t, scale * envelope[f"{loop}_min_m"], scale * envelope[f"{loop}_max_m"],
+                        color=color, alpha=0.35, linewidth=0,
+                        label=f"{loop} loop: min..max over the nodes")
+    ax.plot(t, scale * envelope["closed_mid_m"], color="black", linewidth=0.8,
+            label=f"closed loop, node {middle} (mid-span)")
+    step_ms = 1e3 * (t[1] - t[0])
+    ax.set_title(f"whole horizon, every {step_ms:.3g} ms: deflection band over the nodes")
+    ax.legend(loc="upper right", fontsize=8)
+    # First window, resolved: every node of the closed loop, the open-loop mid-span.
+    ax = axes[0, 1]
+    for row in w_closed:
+        ax.plot(1e3 * t_closed, scale * row, linewidth=0.5, color="tab:orange", alpha=0.45)
+    ax.plot(1e3 * t_closed, scale * w_closed[middle], color="black", linewidth=1.0,
+            label=f"closed loop, node {middle}")
+    ax.plot(1e3 * t_open, scale * w_open[middle], color="tab:blue", linewidth=1.0,
+            linestyle="--", label=f"open loop, node {middle}")
+    window_step_us = 1e6 * (t_closed[1] - t_closed[0])
+    ax.set_title(f"first {1e3 * t_closed[-1]:.3g} ms, every {window_step_us:.3g} us: "
+                 f"all {w_closed.shape[0]} nodes")
+    ax.legend(loc="upper right", fontsize=8)
+    limit = 1.05 * scale * max(np.abs(envelope["open_min_m"]).max(),
+                               np.abs(envelope["open_max_m"]).max(),
+                               np.abs(w_closed).max())
+    for ax, unit in ((axes[0, 0], "s"), (axes[0, 1], "ms")):
+        ax.set_ylim(-limit, limit)
+        ax.set_xlabel(f"time t ({unit})")
         ax.set_ylabel(r"nodal deflection w ($\mu$m)")
-        ax.set_title(f"{title}: all {w.shape[0]} nodes, {len(t)} samples")
         ax.grid(True, alpha=0.3)
-    limit = 1.05 * scale * max(np.abs(w_open).max(), np.abs(w_closed).max())
-    axes[0, 0].set_ylim(-limit, limit)
-    axes[0, 1].set_ylim(-limit, limit)
     ax = axes[1, 0]
     ax.semilogy(energy["t_s"], energy["energy_open_J"], label="open loop")
     ax.semilogy(energy["t_s"], energy["energy_closed_J"], label="closed loop")
