@@ -4,10 +4,14 @@
 // run, and one dense (2n) x (2n) product as the floor of a dense O(n^3) method.
 //
 //   bench_care [--large] [--benchmark_out=care.json --benchmark_out_format=json]
+//   bench_care [--large] --export-problems=DIR
 //
 // Element counts 5, 10, 20, 50, 100, 200 (and 400 with --large), scenarios distributed
 // (Section 3.4.1) and point (Section 3.4.2). Counters: states, relative_residual (the
 // definition of CareResult), iterations, elements; the complexity fit is over states.
+// --export-problems writes the same A, B, Q, R as NumPy .npy files,
+// DIR/<scenario>_<elements>_<name>.npy (scenario 0 or 1), for benchmarks/scipy_care.py, and
+// exits: scripts/bench-care runs both on the same matrices in one run.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,7 +19,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -189,9 +198,49 @@ void BM_SlicotSB02MD(benchmark::State& state) {
 
 bool g_large = false;
 
-void element_counts(benchmark::internal::Benchmark* benchmark) {
+std::vector<int> element_count_list() {
   std::vector<int> counts{5, 10, 20, 50, 100, 200};
   if (g_large) counts.push_back(400);
+  return counts;
+}
+
+// NumPy format 1.0: magic, little-endian header length, a Python dict literal padded with
+// spaces to a multiple of 64 bytes (ending in a newline), then the column-major doubles.
+void write_npy(const std::filesystem::path& path, const Eigen::MatrixXd& M) {
+  std::string header = "{'descr': '<f8', 'fortran_order': True, 'shape': (" +
+                       std::to_string(M.rows()) + ", " + std::to_string(M.cols()) + "), }";
+  const std::size_t preamble = 10;
+  header.append(64 - (preamble + header.size() + 1) % 64, ' ');
+  header.push_back('\n');
+  const auto length = static_cast<std::uint16_t>(header.size());
+  std::ofstream out(path, std::ios::binary);
+  out.write("\x93NUMPY\x01\x00", 8);
+  const char length_bytes[2] = {static_cast<char>(length & 0xff), static_cast<char>(length >> 8)};
+  out.write(length_bytes, 2);
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  out.write(reinterpret_cast<const char*>(M.data()),
+            static_cast<std::streamsize>(M.size() * sizeof(double)));
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+int export_problems(const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  for (const int scenario : {0, 1}) {
+    for (const int elements : element_count_list()) {
+      const LqrProblem& problem =
+          problem_for(scenario == 0 ? LqrScenario::Distributed : LqrScenario::Point, elements);
+      const std::string stem = std::to_string(scenario) + "_" + std::to_string(elements) + "_";
+      write_npy(directory / (stem + "A.npy"), problem.A);
+      write_npy(directory / (stem + "B.npy"), problem.B);
+      write_npy(directory / (stem + "Q.npy"), problem.Q);
+      write_npy(directory / (stem + "R.npy"), problem.R);
+    }
+  }
+  return 0;
+}
+
+void element_counts(benchmark::internal::Benchmark* benchmark) {
+  const std::vector<int> counts = element_count_list();
   for (const int scenario : {0, 1})
     for (const int elements : counts) benchmark->Args({elements, scenario});
   benchmark->ArgNames({"elements", "scenario"});
@@ -222,11 +271,23 @@ void register_benchmarks() {
 
 int main(int argc, char** argv) {
   std::vector<char*> arguments;
+  std::string export_directory;
+  const std::string export_flag = "--export-problems=";
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--large") == 0) {
       g_large = true;
+    } else if (std::strncmp(argv[i], export_flag.c_str(), export_flag.size()) == 0) {
+      export_directory = argv[i] + export_flag.size();
     } else {
       arguments.push_back(argv[i]);
+    }
+  }
+  if (!export_directory.empty()) {
+    try {
+      return export_problems(export_directory);
+    } catch (const std::exception& error) {
+      std::cerr << "bench_care: " << error.what() << "\n";
+      return 2;
     }
   }
   int count = static_cast<int>(arguments.size());

@@ -160,31 +160,54 @@ def band_tradeoff_table():
 
 
 # ---------------------------------------------------------------- Riccati benchmark (issue 5)
-def load_benchmark(path):
-    """{(method, scenario, elements): benchmark entry} from Google Benchmark JSON."""
-    with open(path) as handle:
-        runs = json.load(handle)
-    entries = {}
-    for run in runs["benchmarks"]:
-        if run.get("run_type") != "iteration":
+def load_benchmark(*paths):
+    """{(method, scenario, elements): benchmark entry} from Google-Benchmark-shaped JSON files
+    (bench_care's and scipy_care.py's; a missing file is skipped), and the first context."""
+    entries, context = {}, None
+    for path in paths:
+        if not path.exists():
             continue
-        parts = run["name"].split("/")
-        fields = dict(part.split(":") for part in parts[1:] if ":" in part)
-        key = (parts[0], int(fields.get("scenario", 0)), int(fields["elements"]))
-        entries[key] = run
-    return runs["context"], entries
+        with open(path) as handle:
+            runs = json.load(handle)
+        context = context or runs["context"]
+        for run in runs["benchmarks"]:
+            if run.get("run_type") != "iteration":
+                continue
+            parts = run["name"].split("/")
+            fields = dict(part.split(":") for part in parts[1:] if ":" in part)
+            entries[(parts[0], int(fields.get("scenario", 0)), int(fields["elements"]))] = run
+    if context is None:
+        raise OSError(f"none of {', '.join(str(p) for p in paths)} exists")
+    return context, entries
 
 
-def care_benchmark_table(path_text=""):
-    path = pathlib.Path(path_text) if path_text else DATA / "care_benchmark" / "care_benchmark.json"
-    if not path.is_absolute() and path_text:
-        path = pathlib.Path(__file__).parent / path
-    context, entries = load_benchmark(path)
-    ours = sorted({m for (m, _, _) in entries if m.startswith("Care") and "NoCondition" not in m})
+def reference_columns(reference, run):
+    """Time, residual and time ratio of a reference solver (SLICOT or SciPy) against ours."""
+    if reference is None:
+        return ["–", "–", "–"]
+    ok = reference.get("info", 0) == 0 and reference.get("relative_residual", 1) < 1
+    return [fmt(reference["cpu_time"], 3) + " " + reference["time_unit"] if ok else "failed",
+            fmt(reference["relative_residual"], 2) if ok else "–",
+            fmt(reference["cpu_time"] / run["cpu_time"], 3) + "×" if ok else "–"]
+
+
+def care_benchmark_table(argument=""):
+    """solve_care methods against SB02OD, SciPy and the (2n)^2 product, from
+    DIR/care_benchmark.json and DIR/scipy_care.json. Argument "DIR[,METHOD]": DIR relative
+    to this file (default the quick sweep of scripts/reproduce), METHOD one solve_care
+    method (default all)."""
+    directory_text, _, only = argument.partition(",")
+    directory = (pathlib.Path(__file__).parent / directory_text if directory_text
+                 else DATA / "care_benchmark")
+    context, entries = load_benchmark(directory / "care_benchmark.json",
+                                      directory / "scipy_care.json")
+    ours = sorted({m for (m, _, _) in entries if m.startswith("Care") and "NoCondition" not in m
+                   and (not only or m == "Care" + only)})
     body = []
     for scenario, label in ((0, "distributed"), (1, "point")):
         for elements in sorted({e for (_, sc, e) in entries if sc == scenario}):
             slicot = entries.get(("SlicotSB02OD", scenario, elements))
+            scipy = entries.get(("SciPyCare", scenario, elements))
             floor = entries.get(("DenseProduct", scenario, elements))
             for method in ours:
                 run = entries.get((method, scenario, elements))
@@ -193,20 +216,16 @@ def care_benchmark_table(path_text=""):
                 row = [label, str(elements), str(int(run["states"])), method[4:],
                        fmt(run["cpu_time"], 3) + " " + run["time_unit"],
                        fmt(run["relative_residual"], 2)]
-                if slicot:
-                    ok = slicot.get("info", 0) == 0 and slicot.get("relative_residual", 1) < 1
-                    row += [fmt(slicot["cpu_time"], 3) + " " + slicot["time_unit"],
-                            fmt(slicot["relative_residual"], 2) if ok else "failed",
-                            fmt(slicot["cpu_time"] / run["cpu_time"], 3) + "×"]
-                else:
-                    row += ["–", "–", "–"]
+                row += reference_columns(slicot, run) + reference_columns(scipy, run)
                 row.append(fmt(run["cpu_time"] / floor["cpu_time"], 3) + "×" if floor else "–")
                 body.append(row)
     note = (f"\n\nMachine: {context.get('num_cpus')} CPUs at {context.get('mhz_per_cpu')} MHz, "
-            f"load average {', '.join(fmt(x, 2) for x in context.get('load_avg', []))} during the run; "
-            f"times are process CPU time per solve ({context.get('date', '')}).")
+            f"load average {', '.join(fmt(x, 2) for x in context.get('load_avg', []))} at the "
+            f"start; CPU time per solve, every BLAS call on one thread "
+            f"({context.get('date', '')}).")
     return table(["scenario", "elements", "states", "method", "time", "relative residual",
-                  "SB02OD time", "SB02OD residual", "SB02OD ÷ ours", "ours ÷ (2n)² GEMM"],
+                  "SB02OD time", "SB02OD residual", "SB02OD ÷ ours",
+                  "SciPy time", "SciPy residual", "SciPy ÷ ours", "ours ÷ (2n)² GEMM"],
                  body) + note
 
 

@@ -1,11 +1,13 @@
 """Riccati solver benchmark: time and relative residual vs element count.
 
-Usage: /usr/bin/python3 care_benchmark.py DATA_DIR FIGURES_DIR
+Usage: /usr/bin/python3 care_benchmark.py DATA_DIR FIGURES_DIR [NAME]
 
 Reads DATA_DIR/care_benchmark.json, the Google Benchmark JSON written by
 `bench_care --benchmark_out=DATA_DIR/care_benchmark.json --benchmark_out_format=json`, and
-writes care_benchmark_time.{png,svg} (process CPU time vs elements, log-log, every method) and
-care_benchmark_residual.{png,svg} (relative CARE residual vs elements) into FIGURES_DIR.
+DATA_DIR/scipy_care.json (benchmarks/scipy_care.py) when present - scripts/bench-care makes
+both in one run - and writes NAME_time.{png,svg} (CPU time vs elements, log-log, every
+method) and NAME_residual.{png,svg} (relative CARE residual vs elements) into FIGURES_DIR;
+NAME defaults to care_benchmark.
 """
 import json
 import pathlib
@@ -21,7 +23,9 @@ LABELS = {
     "CareSchurNoCondition": "solve_care, Schur, no condition estimate",
     "CareSignFunction": "solve_care, sign function",
     "CareSignFunctionNoCondition": "solve_care, sign function, no condition estimate",
+    "CareDoubling": "solve_care, doubling (SDA)",
     "SlicotSB02OD": "SLICOT SB02OD",
+    "SciPyCare": "SciPy solve_continuous_are",
     "SlicotSB02MD": "SLICOT SB02MD (SCAL='G')",
     "DenseProduct": "one (2n)x(2n) product (floor)",
 }
@@ -30,37 +34,45 @@ STYLES = {
     "CareSchurNoCondition": ("tab:blue", "o", ":"),
     "CareSignFunction": ("tab:orange", "s", "-"),
     "CareSignFunctionNoCondition": ("tab:orange", "s", ":"),
+    "CareDoubling": ("tab:green", "D", "-"),
     "SlicotSB02OD": ("tab:red", "^", "-"),
+    "SciPyCare": ("tab:brown", "P", "-"),
     "SlicotSB02MD": ("tab:purple", "v", "-"),
     "DenseProduct": ("tab:gray", "x", "--"),
 }
 UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
 
-def load(path):
-    """{(method, scenario): [(elements, seconds, residual), ...]} from the benchmark JSON."""
-    with open(path, encoding="utf-8") as stream:
-        report = json.load(stream)
+def load(*paths):
+    """{(method, scenario): [(elements, seconds, residual, failed), ...]} from benchmark
+    JSON files (those that exist)."""
     series = {}
-    for entry in report["benchmarks"]:
-        if entry.get("run_type", "iteration") != "iteration" or "elements" not in entry:
-            continue
-        method = entry["name"].split("/")[0]
-        scenario = int(entry["name"].split("scenario:")[1].split("/")[0])
-        # Process CPU time (all threads): robust to other load on a shared machine, unlike
-        # wall time; every method runs its dense kernels in the same OpenBLAS.
-        seconds = entry["cpu_time"] * UNIT_SECONDS[entry["time_unit"]]
-        # SLICOT rows carry INFO; a failed solve (INFO != 0) has no residual to draw.
-        failed = entry.get("info", 0) != 0
-        residual = float("nan") if failed else entry.get("relative_residual", float("nan"))
-        series.setdefault((method, scenario), []).append(
-            (int(entry["elements"]), seconds, residual, failed))
+    for path in paths:
+        if path.exists():
+            with open(path, encoding="utf-8") as stream:
+                add_entries(series, json.load(stream)["benchmarks"])
     for points in series.values():
         points.sort()
     return series
 
 
-def plot(series, figures, quantity):
+def add_entries(series, entries):
+    for entry in entries:
+        if entry.get("run_type", "iteration") != "iteration" or "elements" not in entry:
+            continue
+        method = entry["name"].split("/")[0]
+        scenario = int(entry["name"].split("scenario:")[1].split("/")[0])
+        # Process CPU time: robust to other load on a shared machine, unlike wall time;
+        # every method runs its dense kernels in the same single-threaded OpenBLAS.
+        seconds = entry["cpu_time"] * UNIT_SECONDS[entry["time_unit"]]
+        # SLICOT and SciPy rows carry INFO; a failed solve (INFO != 0) has no residual.
+        failed = entry.get("info", 0) != 0
+        residual = float("nan") if failed else entry.get("relative_residual", float("nan"))
+        series.setdefault((method, scenario), []).append(
+            (int(entry["elements"]), seconds, residual, failed))
+
+
+def plot(series, figures, quantity, name):
     scenarios = sorted({scenario for _, scenario in series})
     figure, axes = plt.subplots(1, len(scenarios), figsize=(6.2 * len(scenarios), 4.8),
                                 squeeze=False)
@@ -86,7 +98,7 @@ def plot(series, figures, quantity):
         axis.set_yscale("log")
         axis.set_xlabel("finite elements $N_e$ (states $4N_e - 4$)")
         if quantity == "time":
-            axis.set_ylabel("process CPU time per solve (s, all threads)")
+            axis.set_ylabel("CPU time per solve (s, one core)")
         else:
             axis.set_ylabel(r"relative residual $\|\mathcal{R}(P)\|_F / "
                             r"(\|Q\|_F + 2\|A^TP\|_F + \|PGP\|_F)$")
@@ -96,18 +108,19 @@ def plot(series, figures, quantity):
         axis.grid(True, which="both", alpha=0.3)
         axis.legend(fontsize=8)
     figure.tight_layout()
-    save(figure, figures, f"care_benchmark_{quantity}")
+    save(figure, figures, f"{name}_{quantity}")
 
 
 def main(argv):
-    if len(argv) != 3:
-        sys.stderr.write("usage: care_benchmark.py DATA_DIR FIGURES_DIR\n")
+    if len(argv) not in (3, 4):
+        sys.stderr.write("usage: care_benchmark.py DATA_DIR FIGURES_DIR [NAME]\n")
         return 2
     data, figures = pathlib.Path(argv[1]), pathlib.Path(argv[2])
-    series = load(data / "care_benchmark.json")
+    name = argv[3] if len(argv) == 4 else "care_benchmark"
+    series = load(data / "care_benchmark.json", data / "scipy_care.json")
     figures.mkdir(parents=True, exist_ok=True)
-    plot(series, figures, "time")
-    plot(series, figures, "residual")
+    plot(series, figures, "time", name)
+    plot(series, figures, "residual", name)
     return 0
 
 
