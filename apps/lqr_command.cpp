@@ -274,19 +274,23 @@ nlohmann::json write_band_tradeoff(io::AtomicOutputDirectory &out, const studies
   const std::vector<studies::BandedGainResult> results = studies::band_tradeoff(
       study, gain, J_lqr, band_half_widths(study.model.parameters().elements));
   io::CsvTable table({"half_width_nodes", "stabilizing", "J", "J_ratio_to_lqr",
-                      "closed_loop_max_real", "kept_abs_fraction"});
+                      "closed_loop_max_real", "kept_abs_fraction",
+                      "displacement_banded_max_real", "velocity_banded_max_real"});
   nlohmann::json rows = nlohmann::json::array();
   for (const studies::BandedGainResult &result : results) {
     const bool stable = result.performance.stabilizing;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     table.add_row({static_cast<double>(result.half_width), stable ? 1.0 : 0.0,
                    stable ? result.performance.J : nan, stable ? result.cost_ratio : nan,
-                   result.performance.closed_loop_max_real, result.kept_fraction});
+                   result.performance.closed_loop_max_real, result.kept_fraction,
+                   result.displacement_banded_max_real, result.velocity_banded_max_real});
     rows.push_back(
         {{"half_width", result.half_width},
          {"stabilizing", stable},
          {"J_ratio_to_lqr", stable ? nlohmann::json(result.cost_ratio) : nlohmann::json(nullptr)},
-         {"closed_loop_max_real", result.performance.closed_loop_max_real}});
+         {"closed_loop_max_real", result.performance.closed_loop_max_real},
+         {"displacement_banded_max_real", result.displacement_banded_max_real},
+         {"velocity_banded_max_real", result.velocity_banded_max_real}});
   }
   out.write("band_tradeoff.csv", table.to_string());
   return rows;

@@ -159,6 +159,16 @@ def band_tradeoff_table():
                   for k in sorted(widths)])
 
 
+def band_split_table(run="distributed"):
+    """Max Re of the closed-loop poles when both nodal gain blocks, only the displacement
+    gains F_1 or only the velocity gains F_2 are truncated to half-width k."""
+    rows_ = [[str(e["half_width"]), fmt(e["closed_loop_max_real"], 3),
+              fmt(e["displacement_banded_max_real"], 3), fmt(e["velocity_banded_max_real"], 3)]
+             for e in sorted(summary(f"lqr/{run}")["band_tradeoff"], key=lambda e: e["half_width"])]
+    return table(["k (nodes)", "max Re λ, both banded (1/s)", "only F₁ banded",
+                  "only F₂ banded"], rows_)
+
+
 # ---------------------------------------------------------------- Riccati benchmark (issue 5)
 def load_benchmark(*paths):
     """{(method, scenario, elements): benchmark entry} from Google-Benchmark-shaped JSON files

@@ -230,6 +230,14 @@ TEST_CASE("band trade-off: full width recovers J_LQR, k = 0 is reported", "[stud
   for (const auto& result : results) {
     if (result.performance.stabilizing) CHECK(result.cost_ratio >= 1.0 - 1e-12);
   }
+  // At full width each split truncation is the LQR itself: the same poles (to the round
+  // trip of the gain through nodal coordinates, tiny against |Re| of the slowest pole).
+  const double lqr_max_real = results[2].performance.closed_loop_max_real;
+  CHECK(results[2].displacement_banded_max_real == Approx(lqr_max_real).epsilon(1e-9));
+  CHECK(results[2].velocity_banded_max_real == Approx(lqr_max_real).epsilon(1e-9));
+  // At k = 0 the split truncations differ from the full one and from each other (the
+  // gains have off-diagonal displacement and velocity parts that matter).
+  CHECK(results[0].displacement_banded_max_real != results[0].velocity_banded_max_real);
   CHECK_THROWS_AS(beamlqr::studies::band_tradeoff(study, lqr.gain, J_lqr, {-1}),
                   std::invalid_argument);
 }

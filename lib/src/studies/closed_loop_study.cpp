@@ -153,6 +153,12 @@ std::vector<BandedGainResult> band_tradeoff(const BeamStudy& study,
     result.performance =
         controller_performance(study.problem, modal_gain_from_nodal(banded, study.modal));
     result.cost_ratio = result.performance.J / lqr_cost;
+    const auto max_real = [&](const NodalGains& gains) {
+      return controller_performance(study.problem, modal_gain_from_nodal(gains, study.modal))
+          .closed_loop_max_real;
+    };
+    result.displacement_banded_max_real = max_real({banded.displacement, nodal.velocity});
+    result.velocity_banded_max_real = max_real({nodal.displacement, banded.velocity});
     result.kept_fraction =
         total > 0.0
             ? (banded.displacement.cwiseAbs().sum() + banded.velocity.cwiseAbs().sum()) / total

@@ -86,14 +86,20 @@ def plot(series, figures, quantity, name):
             if quantity == "residual" and method.endswith("NoCondition"):
                 continue  # same solution as the method with the estimate
             color, marker, line = STYLES[method]
-            x = [p[0] for p in points]
-            y = [p[1] if quantity == "time" else p[2] for p in points]
+            solved = [p for p in points if not p[3]]
+            x = [p[0] for p in solved]
+            y = [p[1] if quantity == "time" else p[2] for p in solved]
             axis.plot(x, y, color=color, marker=marker, linestyle=line, label=LABELS[method])
-            failures = [p[0] for p in points if p[3]]
+            failures = [p for p in points if p[3]]
             if quantity == "residual" and failures:
-                axis.plot(failures, [1.0] * len(failures), color=color, marker="X",
-                          linestyle="none", markersize=10,
+                axis.plot([p[0] for p in failures], [1.0] * len(failures), color=color,
+                          marker="X", linestyle="none", markersize=10,
                           label=LABELS[method] + ": failed (INFO != 0), drawn at 1")
+            timed_failures = [p for p in failures if p[1] == p[1]]  # not NaN
+            if quantity == "time" and timed_failures:
+                axis.plot([p[0] for p in timed_failures], [p[1] for p in timed_failures],
+                          color=color, marker="X", linestyle="none", markersize=10,
+                          label=LABELS[method] + ": failed (INFO != 0) after this time")
         axis.set_xscale("log")
         axis.set_yscale("log")
         axis.set_xlabel("finite elements $N_e$ (states $4N_e - 4$)")

@@ -69,11 +69,16 @@ struct BandedGainResult {
   ControllerPerformance performance;
   double cost_ratio = 0.0;     ///< J(k) / J_LQR (+inf if unstable)
   double kept_fraction = 0.0;  ///< ||F_banded||_1,entrywise / ||F||_1,entrywise
+  /// Which truncation breaks the loop: max Re of the poles with only the displacement gains
+  /// F_1 banded (F_2 kept whole), and with only the velocity gains F_2 banded.
+  double displacement_banded_max_real = 0.0;
+  double velocity_banded_max_real = 0.0;
 };
 
 /// Truncates the nodal gains (eq. 44) of `modal_gain` to half width k in node spacings
 /// (analysis::GainLocality::banded on F_1 and F_2, DOFs at their node), maps them back to
-/// modal coordinates and evaluates them, for every k in half_widths.
+/// modal coordinates and evaluates them, for every k in half_widths; and the poles with
+/// either F_1 or F_2 banded alone, which tell stiffness-like from damping-like truncation.
 /// @throws std::invalid_argument if a half width is negative or the gain does not conform.
 [[nodiscard]] std::vector<BandedGainResult> band_tradeoff(
     const BeamStudy& study, const Eigen::Ref<const Eigen::MatrixXd>& modal_gain, double lqr_cost,
