@@ -100,25 +100,6 @@ void run_solve_care(benchmark::State& state, beamlqr::control::CareMethod method
   state.counters["forward_error"] = result.forward_error_estimate;
 }
 
-void BM_CareSignFunction(benchmark::State& state) {
-  run_solve_care(state, beamlqr::control::CareMethod::SignFunction, true);
-}
-void BM_CareSignFunctionNoCondition(benchmark::State& state) {
-  run_solve_care(state, beamlqr::control::CareMethod::SignFunction, false);
-}
-void BM_CareDoubling(benchmark::State& state) {
-  run_solve_care(state, beamlqr::control::CareMethod::Doubling, true);
-}
-void BM_CareDoublingNoCondition(benchmark::State& state) {
-  run_solve_care(state, beamlqr::control::CareMethod::Doubling, false);
-}
-void BM_CareSchur(benchmark::State& state) {
-  run_solve_care(state, beamlqr::control::CareMethod::Schur, true);
-}
-void BM_CareSchurNoCondition(benchmark::State& state) {
-  run_solve_care(state, beamlqr::control::CareMethod::Schur, false);
-}
-
 // The floor: one (2n) x (2n) product, n states.
 void BM_DenseProduct(benchmark::State& state) {
   const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
@@ -251,15 +232,17 @@ void element_counts(benchmark::internal::Benchmark* benchmark) {
 }
 
 void register_benchmarks() {
-  benchmark::RegisterBenchmark("CareSignFunction", BM_CareSignFunction)->Apply(element_counts);
-  benchmark::RegisterBenchmark("CareSignFunctionNoCondition", BM_CareSignFunctionNoCondition)
-      ->Apply(element_counts);
-  benchmark::RegisterBenchmark("CareDoubling", BM_CareDoubling)->Apply(element_counts);
-  benchmark::RegisterBenchmark("CareDoublingNoCondition", BM_CareDoublingNoCondition)
-      ->Apply(element_counts);
-  benchmark::RegisterBenchmark("CareSchur", BM_CareSchur)->Apply(element_counts);
-  benchmark::RegisterBenchmark("CareSchurNoCondition", BM_CareSchurNoCondition)
-      ->Apply(element_counts);
+  using beamlqr::control::CareMethod;
+  const std::pair<const char*, CareMethod> methods[] = {
+      {"CareSignFunction", CareMethod::SignFunction},
+      {"CareDoubling", CareMethod::Doubling},
+      {"CareSchur", CareMethod::Schur}};
+  for (const auto& [name, method] : methods) {
+    benchmark::RegisterBenchmark(name, run_solve_care, method, true)->Apply(element_counts);
+    benchmark::RegisterBenchmark((std::string(name) + "NoCondition").c_str(), run_solve_care,
+                                 method, false)
+        ->Apply(element_counts);
+  }
 #ifdef BEAMLQR_HAVE_SLICOT
   benchmark::RegisterBenchmark("SlicotSB02OD", BM_SlicotSB02OD)->Apply(element_counts);
   benchmark::RegisterBenchmark("SlicotSB02MD", BM_SlicotSB02MD)->Apply(element_counts);

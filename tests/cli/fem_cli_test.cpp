@@ -9,12 +9,7 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
-using beamlqr::test::check_rejected;
-using beamlqr::test::check_unwritable_out_rejected;
-using beamlqr::test::fresh_temp_dir;
-using beamlqr::test::line_count;
-using beamlqr::test::run_beamlqr;
-using beamlqr::test::slurp;
+using namespace beamlqr::test;
 
 TEST_CASE("beamlqr fem writes the cross-validation of the default beam", "[cli]") {
   const fs::path dir = fresh_temp_dir("fem");
@@ -76,9 +71,7 @@ TEST_CASE("beamlqr fem rejects bad input with one line, status 2 and no files", 
         "fem --elements 1", "fem --convergence 2"}) {
     check_rejected(args, dir);
   }
-  const auto missing_out = run_beamlqr("fem");
-  CHECK(missing_out.status == 2);
-  CHECK(line_count(missing_out.err) == 1);
+  check_missing_out_rejected("fem");
   const auto empty_out = run_beamlqr("fem --out ''");
   CHECK(empty_out.status == 2);
   CHECK(line_count(empty_out.err) == 1);
@@ -89,8 +82,5 @@ TEST_CASE("beamlqr fem reports an unwritable --out and leaves no files", "[cli]"
 }
 
 TEST_CASE("beamlqr fem --help documents the subcommand", "[cli]") {
-  const auto result = run_beamlqr("fem --help");
-  CHECK(result.status == 0);
-  for (const char* option : {"--elements", "--bc", "--modes", "--out"})
-    CHECK(result.out.find(option) != std::string::npos);
+  check_help_lists("fem", {"--elements", "--bc", "--modes", "--out"});
 }

@@ -9,12 +9,7 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
-using beamlqr::test::check_rejected;
-using beamlqr::test::check_unwritable_out_rejected;
-using beamlqr::test::fresh_temp_dir;
-using beamlqr::test::line_count;
-using beamlqr::test::run_beamlqr;
-using beamlqr::test::slurp;
+using namespace beamlqr::test;
 
 TEST_CASE("beamlqr kernel writes profiles, metrics and the summary", "[cli]") {
   const fs::path dir = fresh_temp_dir("kernel");
@@ -75,9 +70,7 @@ TEST_CASE("beamlqr kernel rejects bad input with one line, status 2 and no files
         "kernel --ntr 100000 --grid 100001", "kernel --ntr 1000001 --grid 3", "kernel --bogus"}) {
     check_rejected(args, dir);
   }
-  const auto missing_out = run_beamlqr("kernel --ntr 5");
-  CHECK(missing_out.status == 2);
-  CHECK(line_count(missing_out.err) == 1);
+  check_missing_out_rejected("kernel --ntr 5");
 }
 
 TEST_CASE("beamlqr kernel reports an unwritable --out and leaves no files", "[cli]") {
@@ -85,8 +78,5 @@ TEST_CASE("beamlqr kernel reports an unwritable --out and leaves no files", "[cl
 }
 
 TEST_CASE("beamlqr kernel --help documents the subcommand", "[cli]") {
-  const auto result = run_beamlqr("kernel --help");
-  CHECK(result.status == 0);
-  for (const char* option : {"--ntr", "--x0", "--grid", "--cost", "--out"})
-    CHECK(result.out.find(option) != std::string::npos);
+  check_help_lists("kernel", {"--ntr", "--x0", "--grid", "--cost", "--out"});
 }

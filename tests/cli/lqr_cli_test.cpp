@@ -14,10 +14,7 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
-using beamlqr::test::fresh_temp_dir;
-using beamlqr::test::line_count;
-using beamlqr::test::run_beamlqr;
-using beamlqr::test::slurp;
+using namespace beamlqr::test;
 
 TEST_CASE("beamlqr lqr writes J and the CARE diagnostics", "[cli]") {
   const fs::path dir = fresh_temp_dir("lqr");
@@ -228,4 +225,10 @@ TEST_CASE("beamlqr lqr rejects bad study input with one line and no files",
     beamlqr::test::check_rejected(arguments + " --elements 5", dir / "out");
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("beamlqr lqr --help documents the subcommand; --out is required", "[cli]") {
+  check_help_lists("lqr", {"--scenario", "--elements", "--method", "--q", "--r", "--actuators",
+                           "--horizon", "--samples", "--normalization", "--saturation", "--out"});
+  check_missing_out_rejected("lqr --scenario point --elements 4");
 }

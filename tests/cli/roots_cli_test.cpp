@@ -7,12 +7,7 @@
 #include "cli/run_command.hpp"
 
 namespace fs = std::filesystem;
-using beamlqr::test::check_rejected;
-using beamlqr::test::check_unwritable_out_rejected;
-using beamlqr::test::fresh_temp_dir;
-using beamlqr::test::line_count;
-using beamlqr::test::run_beamlqr;
-using beamlqr::test::slurp;
+using namespace beamlqr::test;
 
 TEST_CASE("beamlqr roots prints and writes the roots", "[cli]") {
   const fs::path dir = fresh_temp_dir("roots");
@@ -42,7 +37,5 @@ TEST_CASE("beamlqr roots reports an unwritable --out and leaves no files", "[cli
 }
 
 TEST_CASE("beamlqr roots --help documents the subcommand", "[cli]") {
-  const auto result = run_beamlqr("roots --help");
-  CHECK(result.status == 0);
-  CHECK(result.out.find("--count") != std::string::npos);
+  check_help_lists("roots", {"--count", "--out"});
 }

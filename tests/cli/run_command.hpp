@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -83,6 +84,25 @@ inline void check_unwritable_out_rejected(const std::string& arguments, const st
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
   CHECK(entries == 1);
   std::filesystem::remove_all(dir);
+}
+
+/// A missing required --out: status 2 and one stderr line.
+inline void check_missing_out_rejected(const std::string& arguments) {
+  CAPTURE(arguments);
+  const CommandResult result = run_beamlqr(arguments);
+  CHECK(result.status == 2);
+  CHECK(line_count(result.err) == 1);
+}
+
+/// `beamlqr <subcommand> --help` exits 0 and names every option listed.
+inline void check_help_lists(const std::string& subcommand,
+                             std::initializer_list<const char*> options) {
+  const CommandResult result = run_beamlqr(subcommand + " --help");
+  CHECK(result.status == 0);
+  for (const char* option : options) {
+    CAPTURE(option);
+    CHECK(result.out.find(option) != std::string::npos);
+  }
 }
 
 }  // namespace beamlqr::test

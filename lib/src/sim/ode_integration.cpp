@@ -62,17 +62,13 @@ struct System {
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// x' = A x + B u(t, x)
-int right_hand_side(double t, const double y[], double dydt[], void* params) {
-  System& s = *static_cast<System*>(params);
-  const Eigen::Index n = s.A.rows();
+// Runs the body of a GSL callback, which returns whether its output is finite: a
+// non-finite output or an exception becomes GSL_EBADFUNC, the exception kept for the caller
+// (GSL is C: nothing may propagate through it).
+template <class Body>
+int guarded(System& s, Body&& body) {
   try {
-    const Eigen::Map<const Eigen::VectorXd> x(y, n);
-    Eigen::Map<Eigen::VectorXd> derivative(dydt, n);
-    s.law.input(t, x, s.input);
-    derivative.noalias() = s.A * x;
-    derivative.noalias() += s.B * s.input;
-    if (!derivative.allFinite()) {
+    if (!body()) {
       s.non_finite = true;
       return GSL_EBADFUNC;
     }
@@ -83,32 +79,37 @@ int right_hand_side(double t, const double y[], double dydt[], void* params) {
   return GSL_SUCCESS;
 }
 
+// x' = A x + B u(t, x)
+int right_hand_side(double t, const double y[], double dydt[], void* params) {
+  System& s = *static_cast<System*>(params);
+  return guarded(s, [&] {
+    const Eigen::Index n = s.A.rows();
+    const Eigen::Map<const Eigen::VectorXd> x(y, n);
+    Eigen::Map<Eigen::VectorXd> derivative(dydt, n);
+    s.law.input(t, x, s.input);
+    derivative.noalias() = s.A * x;
+    derivative.noalias() += s.B * s.input;
+    return derivative.allFinite();
+  });
+}
+
 // df/dx = A + B du/dx; df/dt = 0 (an explicit time dependence of the law is left to the
 // Newton iteration of the implicit steppers: it affects their convergence, not the error
 // control).
 int jacobian(double t, const double y[], double* dfdy, double dfdt[], void* params) {
   System& s = *static_cast<System*>(params);
-  const Eigen::Index n = s.A.rows();
-  try {
+  return guarded(s, [&] {
+    const Eigen::Index n = s.A.rows();
     const Eigen::Map<const Eigen::VectorXd> x(y, n);
     Eigen::Map<RowMajorMatrix> df_dx(dfdy, n, n);
     Eigen::Map<Eigen::VectorXd>(dfdt, n).setZero();
+    df_dx = s.A;  // without input_jacobian: only the explicit stepper, which ignores it
     if (s.law.input_jacobian) {
       s.law.input_jacobian(t, x, s.input_jacobian);
-      df_dx = s.A;
       df_dx.noalias() += s.B * s.input_jacobian;
-    } else {
-      df_dx = s.A;  // only reached by the explicit stepper, which ignores it
     }
-    if (!df_dx.allFinite()) {
-      s.non_finite = true;
-      return GSL_EBADFUNC;
-    }
-  } catch (...) {
-    s.error = std::current_exception();
-    return GSL_EBADFUNC;
-  }
-  return GSL_SUCCESS;
+    return df_dx.allFinite();
+  });
 }
 
 struct DriverDeleter {
