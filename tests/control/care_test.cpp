@@ -136,6 +136,8 @@ TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][b
     CHECK(result.condition_estimate >= 1.0);
     CHECK(result.forward_error_estimate > 0.0);
   }
+  // The beam's stable eigenvalues are distinct: the Schur method keeps its eigenvector basis.
+  CHECK_FALSE(results[0].reordered_schur_form);
   // Independent methods agree with the Schur result within their combined forward-error
   // estimates (the estimates are first order; a factor 10 covers their looseness).
   for (int other = 1; other < 3; ++other) {
@@ -231,6 +233,26 @@ TEST_CASE("doubling with the Cayley parameter at an eigenvalue of A reports no s
       beamlqr::control::care_doubling<double>(A, G, Eigen::MatrixXd::Identity(3, 3), 1.0, 50),
       std::invalid_argument);
   CHECK_THROWS_AS(beamlqr::control::care_doubling<double>(A, G, Q, 1.0, 0), std::invalid_argument);
+}
+
+TEST_CASE("Schur method: a defective stable eigenvalue takes the reordered Schur form",
+          "[care]") {
+  // A = -I + N (a Jordan block at -1), B = 0: the Hamiltonian's stable eigenvalue -1 is
+  // defective, its eigenvectors cannot span the stable subspace, and P is the Lyapunov
+  // solution of A^T P + P A + I = 0: P = [1/2, 1/4; 1/4, 3/4] (by hand, entrywise).
+  MatrixXd A(2, 2);
+  A << -1, 1, 0, -1;
+  MatrixXd P_exact(2, 2);
+  P_exact << 0.5, 0.25, 0.25, 0.75;
+  const CareResult result = solve_care(A, MatrixXd::Zero(2, 1), MatrixXd::Identity(2, 2),
+                                       scalar(1.0), with_method(CareMethod::Schur));
+  CAPTURE(result.report());
+  CHECK(result.reordered_schur_form);
+  CHECK(relative_difference(result.P, P_exact) <= kClosedFormTolerance);
+  // A well-separated spectrum keeps the eigenvector basis.
+  const CareResult scalar_case =
+      solve_care(scalar(1.0), scalar(1.0), scalar(1.0), scalar(1.0), with_method(CareMethod::Schur));
+  CHECK_FALSE(scalar_case.reordered_schur_form);
 }
 
 TEST_CASE("CARE on a stable system with a lightly damped, unweighted mode", "[care]") {

@@ -141,15 +141,15 @@ Residual riccati_residual(const Matrix& A, const Matrix& Bt, const Matrix& Q, co
 // Solves Ac^T X + X Ac + R = 0 for the closed loop Ac = A - G P0 at a method's solution P0,
 // from a quasi-triangular T and a basis V with Ac V = V T: with Y = V^T X V the equation is
 // T^T Y + Y T = -V^T R V, Bartels-Stewart on T (Bartels & Stewart 1972). V is either the
-// orthogonal Schur vectors of Ac, or U11 of the Hamiltonian's ordered Schur form, for which
-// A U11 - G U21 = U11 T11 makes Ac = U11 T11 U11^-1 at P0 = U21 U11^-1 (Laub 1979), so that
-// the Schur method's refinement needs no factorization of its own.
+// orthogonal Schur vectors of Ac, or the top block X1 of a basis of the Hamiltonian's stable
+// subspace with H X = X T, for which A X1 - G X2 = X1 T makes Ac = X1 T X1^-1 at
+// P0 = X2 X1^-1, so that the Schur method's refinement needs no factorization of its own.
 class ClosedLoopLyapunov {
  public:
   static ClosedLoopLyapunov orthogonal(Matrix T, Matrix U) {
     return ClosedLoopLyapunov(std::move(T), std::move(U), {});
   }
-  /// Ac = V T V^-1, given V^-1 (V well conditioned: U11 of the balanced Hamiltonian).
+  /// Ac = V T V^-1, given V^-1 (V well conditioned: rcond(X1) > sqrt(eps) checked).
   static ClosedLoopLyapunov similar(Matrix T, Matrix V, Matrix V_inverse) {
     return ClosedLoopLyapunov(std::move(T), std::move(V), std::move(V_inverse));
   }
@@ -179,31 +179,54 @@ struct MethodSolution {
   int iterations = 0;
   ComputationInfo info = ComputationInfo::Success;
   std::optional<ClosedLoopLyapunov> closed_loop;  // the Schur method's, for refinement
+  bool reordered_schur_form = false;
 };
 
+// Laub's (1979) method on the real Schur form H = U T U^T, computed unordered. The basis of
+// the stable subspace is first taken from the eigenvectors of the stable eigenvalues
+// (dtrevc3 on T: Potter's 1966 basis, through the Schur form), which is cheaper than
+// reordering T: A X1 - G X2 = X1 L gives A - G P0 = X1 L X1^-1 for the refinement. When the
+// eigenvector basis is ill conditioned (close or defective stable eigenvalues: rcond(X1)
+// <= sqrt(eps), so that P0's error ~ eps / rcond could exceed what one refinement step
+// removes), T is reordered (dtrsen) and the Schur vectors U11, U21 are used, with
+// A - G P0 = U11 T11 U11^-1.
 MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q) {
   const Eigen::Index n = A.rows();
   Matrix H(2 * n, 2 * n);
   H << A, -G, -Q, -A.transpose();
-  detail::RealSchurForm schur = detail::real_schur(H, detail::SchurOrdering::StableFirst);
-  if (schur.leading_selected != n) {
-    throw_no_stabilizing_solution(
-        std::to_string(schur.leading_selected) +
-        " Hamiltonian eigenvalues have Re < 0, not n = " + std::to_string(n));
+  detail::RealSchurForm schur = detail::real_schur(H);
+  const auto stable = (schur.eigenvalues.real().array() < 0.0).count();
+  if (stable != n) {
+    throw_no_stabilizing_solution(std::to_string(stable) +
+                                  " Hamiltonian eigenvalues have Re < 0, not n = " +
+                                  std::to_string(n));
   }
+  MethodSolution solution;
+  {
+    detail::StableEigenvectors eigen = detail::stable_eigenvectors(schur);
+    Matrix X1 = eigen.vectors.topRows(n);
+    Eigen::PartialPivLU<Matrix> lu(X1.transpose());
+    if (lu.rcond() > std::sqrt(kEpsilon)) {
+      solution.P = lu.solve(eigen.vectors.bottomRows(n).transpose()).transpose();
+      Matrix X1_inverse = lu.inverse().transpose();
+      solution.closed_loop = ClosedLoopLyapunov::similar(
+          std::move(eigen.block_form), std::move(X1), std::move(X1_inverse));
+      return solution;
+    }
+  }
+  detail::reorder_stable_first(schur);
+  solution.reordered_schur_form = true;
   Matrix U11 = schur.schur_vectors.topLeftCorner(n, n);
-  const Matrix U21 = schur.schur_vectors.bottomLeftCorner(n, n);
-  Eigen::PartialPivLU<Matrix> lu(U11.transpose());
-  // U11 is invertible exactly when the stable subspace is a graph [I; P]; rcond below eps
+  const Eigen::PartialPivLU<Matrix> lu(U11.transpose());
+  // The stable subspace is a graph [I; P] exactly when U11 is invertible; rcond below eps
   // means it is not, to working precision.
   if (!(lu.rcond() > kEpsilon)) {
     throw_no_stabilizing_solution("the stable invariant subspace is not a graph (rcond(U11) = " +
                                   detail::to_text(lu.rcond()) + ")");
   }
-  MethodSolution solution;
-  solution.P = lu.solve(U21.transpose()).transpose();
-  // U11^-1 explicitly: the refinement and the condition estimate apply it many times, and
-  // its rounding (~ eps rcond^-1, relative) only reaches P through the small correction.
+  solution.P = lu.solve(schur.schur_vectors.bottomLeftCorner(n, n).transpose()).transpose();
+  // U11^-1 explicitly: the refinement applies it to every step, and its rounding
+  // (~ eps rcond^-1, relative) only reaches P through the small correction.
   Matrix U11_inverse = lu.inverse().transpose();
   solution.closed_loop = ClosedLoopLyapunov::similar(schur.schur_form.topLeftCorner(n, n),
                                                      std::move(U11), std::move(U11_inverse));
@@ -286,6 +309,7 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
       break;
   }
   result.iterations = solution.iterations;
+  result.reordered_schur_form = solution.reordered_schur_form;
   Matrix P = (solution.P + solution.P.transpose()) / 2.0;
   if (!P.allFinite()) throw_no_stabilizing_solution("the computed solution is not finite");
 
@@ -309,7 +333,7 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
       if (!refinement_operator) {
         const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
         if (!closed_loop.allFinite()) break;
-        detail::RealSchurForm schur = detail::real_schur(closed_loop, detail::SchurOrdering::None);
+        detail::RealSchurForm schur = detail::real_schur(closed_loop);
         refinement_operator = ClosedLoopLyapunov::orthogonal(std::move(schur.schur_form),
                                                              std::move(schur.schur_vectors));
       }
@@ -336,7 +360,7 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
   if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
   // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).
   const Matrix closed_loop_form =
-      detail::real_schur(closed_loop, detail::SchurOrdering::None, detail::SchurVectors::Skip)
+      detail::real_schur(closed_loop, detail::SchurVectors::Skip)
           .schur_form;
   result.closed_loop_poles = quasi_triangular_eigenvalues<double>(closed_loop_form);
   const double max_real_part = result.closed_loop_poles.real().maxCoeff();

@@ -13,7 +13,7 @@ LyapunovSolver make_lyapunov_solver(const Eigen::Ref<const Eigen::MatrixXd>& A) 
           "make_lyapunov_solver: A must be square and non-empty, got " + std::to_string(A.rows()) +
               " x " + std::to_string(A.cols()));
   require(A.allFinite(), "make_lyapunov_solver: A has non-finite entries");
-  detail::RealSchurForm schur = detail::real_schur(A, detail::SchurOrdering::None);
+  detail::RealSchurForm schur = detail::real_schur(A);
   return LyapunovSolver(std::move(schur.schur_form), std::move(schur.schur_vectors));
 }
 

@@ -14,8 +14,10 @@ namespace beamlqr::control {
 
 /// Solution method of solve_care.
 enum class CareMethod {
-  /// Laub's (1979) Schur method: ordered real Schur form of the Hamiltonian (LAPACK dgees
-  /// with the open left half-plane selected first), P = U21 U11^-1.
+  /// Laub's (1979) Schur method: real Schur form of the Hamiltonian (LAPACK dgees), the
+  /// stable invariant subspace [X1; X2] from the eigenvectors of its stable eigenvalues
+  /// (dtrevc3) or, when those are ill conditioned, from the form reordered with the open
+  /// left half-plane first (dtrsen: X = U11, U21); P = X2 X1^-1.
   Schur,
   /// Scaled matrix sign function of the Hamiltonian (Byers 1987), in its symmetric form.
   SignFunction,
@@ -29,10 +31,10 @@ enum class CareMethod {
 
 /// Options of solve_care; the defaults suit stiff structural models.
 struct CareOptions {
-  /// Schur is the fastest on the beam models (benchmarks/care_benchmark.cpp, CPU time):
-  /// 13-16 sign steps cost about twice one ordered Schur form, and the 15-22 doubling steps
-  /// of the lightly damped beam (each about 14 n x n products) cost about as much as it, at
-  /// 50 to 200 elements; all three are equally accurate after refinement.
+  /// Schur is the fastest on the beam models (scripts/bench-care, one core): 15-21 sign
+  /// steps or 16-19 doubling steps on the lightly damped beam cost more than one real Schur
+  /// form of the Hamiltonian, at 50 to 200 elements; all three are equally accurate after
+  /// refinement.
   CareMethod method = CareMethod::Schur;
   /// Symplectic diagonal balancing of the Hamiltonian by powers of two, which finds the
   /// energy coordinates (omega q, q') of a modal model and includes the block scaling
@@ -73,6 +75,9 @@ struct CareResult {
   double forward_error_estimate = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;        ///< sign-function or doubling steps (0 for Schur)
   int refinement_steps = 0;  ///< accepted Newton-Kleinman steps
+  /// Schur method: the eigenvector basis of the stable subspace was ill conditioned (close
+  /// or defective stable eigenvalues), so the Schur form was reordered instead.
+  bool reordered_schur_form = false;
   CareMethod method = CareMethod::Schur;
   ComputationInfo info = ComputationInfo::NumericalIssue;  ///< NoConvergence: limit hit
 
