@@ -141,6 +141,18 @@ def collocated_table():
     return table(["quantity", "value"], rows_)
 
 
+def saturation_table():
+    """The point-force LQR with and without actuator saturation (GSL rk8pd)."""
+    run = summary("lqr/point-saturated")
+    saturated = run["saturation"]
+    return table(["actuators", "peak force (N)", "1% energy settling (s)"],
+                 [["linear", fmt(run["peak_control_effort"], 3), fmt(run["settling_time_s"], 3)],
+                  [f"saturated at ±{fmt(saturated['limit'], 3)} N",
+                   fmt(saturated["peak_control_effort"], 3),
+                   fmt(saturated["settling_time_s"], 3)
+                   if saturated["settling_time_s"] is not None else "not reached"]])
+
+
 def band_tradeoff_table():
     runs = [("distributed", "distributed"), ("distributed-unit-max", "distributed, unit-max"),
             ("point", "point")]

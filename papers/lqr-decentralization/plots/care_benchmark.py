@@ -74,7 +74,7 @@ def add_entries(series, entries):
 
 def plot(series, figures, quantity, name):
     scenarios = sorted({scenario for _, scenario in series})
-    figure, axes = plt.subplots(1, len(scenarios), figsize=(6.2 * len(scenarios), 4.8),
+    figure, axes = plt.subplots(1, len(scenarios), figsize=(6.2 * len(scenarios), 6.2),
                                 squeeze=False)
     for axis, scenario in zip(axes[0], scenarios):
         for method in LABELS:
@@ -106,14 +106,20 @@ def plot(series, figures, quantity, name):
         if quantity == "time":
             axis.set_ylabel("CPU time per solve (s, one core)")
         else:
-            axis.set_ylabel(r"relative residual $\|\mathcal{R}(P)\|_F / "
-                            r"(\|Q\|_F + 2\|A^TP\|_F + \|PGP\|_F)$")
+            axis.set_ylabel(r"relative residual $\|\mathcal{R}(P)\| / "
+                            r"(\|Q\| + 2\|A^TP\| + \|PGP\|)$ (Frobenius)")
             axis.axhline(1e-14, color="black", linewidth=0.8, linestyle="--",
                          label="target $10^{-14}$")
         axis.set_title(SCENARIOS.get(scenario, f"scenario {scenario}"))
         axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=8)
-    figure.tight_layout()
+    # One legend for both panels, below them: inside, it would hide the curves.
+    labels = {}
+    for axis in axes[0]:
+        for handle, label in zip(*axis.get_legend_handles_labels()):
+            labels.setdefault(label, handle)
+    figure.legend(labels.values(), labels.keys(), loc="lower center", ncol=3, fontsize=8,
+                  frameon=False)
+    figure.tight_layout(rect=(0, 0.03 + 0.045 * ((len(labels) + 2) // 3), 1, 1))
     save(figure, figures, f"{name}_{quantity}")
 
 

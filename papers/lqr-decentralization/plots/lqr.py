@@ -4,7 +4,8 @@
 Usage: /usr/bin/python3 lqr.py DATA_DIR FIGURES_DIR
 
 DATA_DIR holds one folder per run of `beamlqr lqr --out DATA_DIR/<run>`: `distributed`,
-`point`, `collocated` and optionally `distributed-unit-max`. Each figure is drawn when its
+`point`, `collocated` and optionally `distributed-unit-max` and `point-saturated` (run with
+--saturation). Each figure is drawn when its
 folder exists; PNG + SVG go to FIGURES_DIR:
   lqr_<run>_response      (Figures 3, 5, 7) the band of nodal deflections over the horizon
                           (open and closed loop), every node in the first 50 ms (resolved),
@@ -106,6 +107,11 @@ def plot_response(data, run, figures):
     ax.grid(True, alpha=0.3)
     ax.legend()
     ratio = f", J/J_LQR = {summary['J_ratio_to_lqr']:.4g}" if "J_ratio_to_lqr" in summary else ""
+    saturation = summary.get("saturation")
+    if saturation:
+        settle = saturation["settling_time_s"]
+        ratio += (f"; saturated |u| <= {saturation['limit']:g}: 1% settling "
+                  + (f"{settle:.3g} s" if settle is not None else "not reached"))
     fig.suptitle(f"{run}: {summary['elements']} elements, J = {summary['J']:.4g}{ratio}")
     save(fig, figures, f"lqr_{run}_response")
 
@@ -212,7 +218,7 @@ def main():
         sys.exit("usage: lqr.py DATA_DIR FIGURES_DIR")
     data, figures = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     band_runs = []
-    for run in ("distributed", "distributed-unit-max", "point", "collocated"):
+    for run in ("distributed", "distributed-unit-max", "point", "point-saturated", "collocated"):
         folder = data / run
         if not (folder / "summary.json").exists():
             continue
@@ -223,7 +229,7 @@ def main():
             plot_point_profiles(folder, run, figures)
         if (folder / "scale_sweep.csv").exists():
             plot_scale_sweep(folder, run, figures)
-        if (folder / "band_tradeoff.csv").exists():
+        if (folder / "band_tradeoff.csv").exists() and run != "point-saturated":
             band_runs.append((run, folder))
     if band_runs:
         plot_band_tradeoff(band_runs, figures)
