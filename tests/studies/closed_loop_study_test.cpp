@@ -32,6 +32,10 @@ BeamStudy small_study(LqrScenario scenario, int elements,
   return beamlqr::studies::make_beam_study(options);
 }
 
+beamlqr::control::CareResult lqr_of(const BeamStudy& study) {
+  return beamlqr::control::lqr(study.problem.A, study.problem.B, study.problem.Q, study.problem.R);
+}
+
 // The Lyapunov-vs-Riccati tolerance of tests/control/lqr_test.cpp: CARE forward error plus
 // the Lyapunov solve's own rounding.
 double cost_tolerance(const beamlqr::control::CareResult& lqr, Eigen::Index states) {
@@ -121,8 +125,7 @@ TEST_CASE("response energy equals 1/2 (q'^T M q' + q^T K q) in nodal coordinates
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
   const BeamStudy study = small_study(LqrScenario::Point, 6, normalization);
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(study.problem.A, study.problem.B, study.problem.Q, study.problem.R);
+  const beamlqr::control::CareResult lqr = lqr_of(study);
   beamlqr::studies::ResponseOptions options;
   options.horizon_s = 0.05;
   options.samples = 11;
@@ -160,8 +163,7 @@ TEST_CASE("GSL rk8pd agrees with the exact propagation on a 5-element beam",
           "[studies][response]") {
   const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
   const BeamStudy study = small_study(scenario, 5);
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(study.problem.A, study.problem.B, study.problem.Q, study.problem.R);
+  const beamlqr::control::CareResult lqr = lqr_of(study);
   beamlqr::studies::ResponseOptions options;
   options.horizon_s = 0.02;
   options.samples = 21;
@@ -183,8 +185,7 @@ TEST_CASE("GSL rk8pd agrees with the exact propagation on a 5-element beam",
 TEST_CASE("saturated actuators: inputs clamped, linear when the limit is not reached",
           "[studies][response]") {
   const BeamStudy study = small_study(LqrScenario::Point, 5);
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(study.problem.A, study.problem.B, study.problem.Q, study.problem.R);
+  const beamlqr::control::CareResult lqr = lqr_of(study);
   beamlqr::studies::ResponseOptions options;
   options.horizon_s = 0.02;
   options.samples = 21;

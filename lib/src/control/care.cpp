@@ -182,14 +182,32 @@ struct MethodSolution {
   bool reordered_schur_form = false;
 };
 
+// P = X2 X1^-1 from a basis [X1; X2] of the Hamiltonian's stable subspace with H X = X T,
+// and the refinement operator through A - G P0 = X1 T X1^-1 (first block row of H X = X T).
+// Empty when rcond(X1) <= min_rcond, which *rcond reports. X1^-1 is formed explicitly: the
+// refinement applies it to every step, and its rounding (~ eps / rcond, relative) only
+// reaches P through the small correction.
+std::optional<MethodSolution> graph_solution(const Matrix& X, Matrix T, double min_rcond,
+                                             double* rcond) {
+  const Eigen::Index n = X.cols();
+  Matrix X1 = X.topRows(n);
+  const Eigen::PartialPivLU<Matrix> lu(X1.transpose());
+  *rcond = lu.rcond();
+  if (!(*rcond > min_rcond)) return std::nullopt;
+  MethodSolution solution;
+  solution.P = lu.solve(X.bottomRows(n).transpose()).transpose();
+  Matrix X1_inverse = lu.inverse().transpose();
+  solution.closed_loop =
+      ClosedLoopLyapunov::similar(std::move(T), std::move(X1), std::move(X1_inverse));
+  return solution;
+}
+
 // Laub's (1979) method on the real Schur form H = U T U^T, computed unordered. The basis of
 // the stable subspace is first taken from the eigenvectors of the stable eigenvalues
 // (dtrevc3 on T: Potter's 1966 basis, through the Schur form), which is cheaper than
-// reordering T: A X1 - G X2 = X1 L gives A - G P0 = X1 L X1^-1 for the refinement. When the
-// eigenvector basis is ill conditioned (close or defective stable eigenvalues: rcond(X1)
-// <= sqrt(eps), so that P0's error ~ eps / rcond could exceed what one refinement step
-// removes), T is reordered (dtrsen) and the Schur vectors U11, U21 are used, with
-// A - G P0 = U11 T11 U11^-1.
+// reordering T. When that basis is ill conditioned (close or defective stable eigenvalues:
+// rcond(X1) <= sqrt(eps), so that P0's error ~ eps / rcond could exceed what one refinement
+// step removes), T is reordered (dtrsen) and the Schur vectors [U11; U21] are the basis.
 MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q) {
   const Eigen::Index n = A.rows();
   Matrix H(2 * n, 2 * n);
@@ -201,36 +219,25 @@ MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q)
                                   " Hamiltonian eigenvalues have Re < 0, not n = " +
                                   std::to_string(n));
   }
-  MethodSolution solution;
+  double rcond = 0.0;
   {
     detail::StableEigenvectors eigen = detail::stable_eigenvectors(schur);
-    Matrix X1 = eigen.vectors.topRows(n);
-    Eigen::PartialPivLU<Matrix> lu(X1.transpose());
-    if (lu.rcond() > std::sqrt(kEpsilon)) {
-      solution.P = lu.solve(eigen.vectors.bottomRows(n).transpose()).transpose();
-      Matrix X1_inverse = lu.inverse().transpose();
-      solution.closed_loop = ClosedLoopLyapunov::similar(
-          std::move(eigen.block_form), std::move(X1), std::move(X1_inverse));
-      return solution;
+    if (auto solution = graph_solution(eigen.vectors, std::move(eigen.block_form),
+                                       std::sqrt(kEpsilon), &rcond)) {
+      return std::move(*solution);
     }
   }
   detail::reorder_stable_first(schur);
-  solution.reordered_schur_form = true;
-  Matrix U11 = schur.schur_vectors.topLeftCorner(n, n);
-  const Eigen::PartialPivLU<Matrix> lu(U11.transpose());
   // The stable subspace is a graph [I; P] exactly when U11 is invertible; rcond below eps
   // means it is not, to working precision.
-  if (!(lu.rcond() > kEpsilon)) {
+  std::optional<MethodSolution> solution = graph_solution(
+      schur.schur_vectors.leftCols(n), schur.schur_form.topLeftCorner(n, n), kEpsilon, &rcond);
+  if (!solution) {
     throw_no_stabilizing_solution("the stable invariant subspace is not a graph (rcond(U11) = " +
-                                  detail::to_text(lu.rcond()) + ")");
+                                  detail::to_text(rcond) + ")");
   }
-  solution.P = lu.solve(schur.schur_vectors.bottomLeftCorner(n, n).transpose()).transpose();
-  // U11^-1 explicitly: the refinement applies it to every step, and its rounding
-  // (~ eps rcond^-1, relative) only reaches P through the small correction.
-  Matrix U11_inverse = lu.inverse().transpose();
-  solution.closed_loop = ClosedLoopLyapunov::similar(schur.schur_form.topLeftCorner(n, n),
-                                                     std::move(U11), std::move(U11_inverse));
-  return solution;
+  solution->reordered_schur_form = true;
+  return std::move(*solution);
 }
 
 MethodSolution solve_by_sign_function(const Matrix& A, const Matrix& G, const Matrix& Q,
