@@ -2,8 +2,10 @@
 // invariants on the finite element beam, the iteration-limit status and every error path.
 #include "beamlqr/control/care.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include "beamlqr/control/care_doubling.hpp"
@@ -75,6 +77,59 @@ TEST_CASE("double integrator: gain [1, sqrt 3]", "[care]") {
   CHECK(relative_difference(result.P, P) <= kClosedFormTolerance);
   CHECK(relative_difference(result.gain, F) <= kClosedFormTolerance);
   CHECK(result.closed_loop_poles.real().maxCoeff() < 0.0);
+  // s^2 + sqrt3 s + 1 = 0: s = (-sqrt3 +- i) / 2. The Schur method reports them with a
+  // Bauer-Fike bound (a few roundings here), the others from the closed loop's Schur form.
+  const std::complex<double> pole(-sqrt3 / 2, 0.5);
+  for (Eigen::Index k = 0; k < 2; ++k) {
+    const std::complex<double> exact =
+        result.closed_loop_poles(k).imag() > 0 ? pole : std::conj(pole);
+    CHECK(std::abs(result.closed_loop_poles(k) - exact) <= kClosedFormTolerance);
+  }
+  if (method == CareMethod::Schur) {
+    // The bound is its rounding term here, 2 gamma_4 kappa_F(X1) (||Ac||_F + ||T||_F) ~
+    // 29 kappa_F(X1) eps (130 eps measured, kappa_F ~ 4.5): 1024 eps allows kappa_F <= 35.
+    CAPTURE(result.pole_error_bound / kEpsilon);
+    CHECK(result.pole_error_bound <= 1024 * kEpsilon);
+  } else {
+    CHECK(std::isnan(result.pole_error_bound));
+  }
+}
+
+TEST_CASE("condition estimate: a close lower bound of the exact first-order condition", "[care]") {
+  // Double integrator (P, Ac = A - B F known in closed form), unbalanced so that the
+  // estimate's coordinates are the caller's. ||Omega^-1|| on symmetric 2 x 2 matrices is the
+  // largest singular value of the inverse of Omega's 3 x 3 matrix in the orthonormal basis
+  // E11, E22, (E12 + E21)/sqrt2. The Schur method estimates it through the eigenvector basis,
+  // the sign method through the closed loop's Schur form.
+  const CareMethod method = GENERATE(CareMethod::Schur, CareMethod::SignFunction);
+  MatrixXd A(2, 2), B(2, 1), P(2, 2), Ac(2, 2);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  const double sqrt3 = std::sqrt(3.0);
+  P << sqrt3, 1, 1, sqrt3;
+  Ac << 0, 1, -1, -sqrt3;
+  MatrixXd basis[3] = {MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 2)};
+  basis[0](0, 0) = 1;
+  basis[1](1, 1) = 1;
+  basis[2](0, 1) = basis[2](1, 0) = 1 / std::sqrt(2.0);
+  MatrixXd omega(3, 3);
+  for (int j = 0; j < 3; ++j) {
+    const MatrixXd image = Ac.transpose() * basis[j] + basis[j] * Ac;
+    for (int i = 0; i < 3; ++i) omega(i, j) = (basis[i].array() * image.array()).sum();
+  }
+  const double sep_inverse = Eigen::JacobiSVD<MatrixXd>(omega.inverse()).singularValues()(0);
+  const MatrixXd G = B * B.transpose();
+  const double exact = sep_inverse *
+                       (2 * A.norm() * P.norm() + G.norm() * P.squaredNorm() + std::sqrt(2.0)) /
+                       P.norm();
+  CareOptions options = with_method(method);
+  options.balance = false;
+  const CareResult result = solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0), options);
+  CAPTURE(to_string(method), result.condition_estimate, exact);
+  // A power-method value: never above the norm (up to the roundings of P and the solves,
+  // a few eps relative), and within a factor 2 of it after its two steps.
+  CHECK(result.condition_estimate <= exact * (1 + kClosedFormTolerance));
+  CHECK(result.condition_estimate >= 0.5 * exact);
 }
 
 TEST_CASE("decoupled modal 2x2 problem matches the kernel closed form", "[care]") {
@@ -136,8 +191,26 @@ TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][b
     CHECK(result.condition_estimate >= 1.0);
     CHECK(result.forward_error_estimate > 0.0);
   }
-  // The beam's stable eigenvalues are distinct: the Schur method keeps its eigenvector basis.
+  // The beam's stable eigenvalues are distinct: the Schur method keeps its eigenvector basis,
+  // and its poles are the stable Hamiltonian eigenvalues with a bound that proves them stable.
   CHECK_FALSE(results[0].reordered_schur_form);
+  const CareResult& schur = results[0];
+  REQUIRE(std::isfinite(schur.pole_error_bound));
+  CHECK(schur.closed_loop_poles.real().maxCoeff() + schur.pole_error_bound < 0.0);
+  // The sign method's poles are the eigenvalues of its own closed loop (dgees), an
+  // independent computation: both closed loops agree to the forward errors of P (<= 1e-9
+  // relative, checked below), which moves a pole by that times its condition number. 1e-6
+  // relative allows condition numbers up to 1e3 (4e-14 is measured) and still catches a
+  // missing or misplaced pole.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::complex<double> sign_pole = results[1].closed_loop_poles(i);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < n; ++j)
+      nearest = std::min(nearest, std::abs(schur.closed_loop_poles(j) - sign_pole));
+    CAPTURE(i, sign_pole, nearest, schur.pole_error_bound);
+    CHECK(nearest <= 1e-6 * std::abs(sign_pole));
+  }
+  CHECK(std::isnan(results[1].pole_error_bound));
   // Independent methods agree with the Schur result within their combined forward-error
   // estimates (the estimates are first order; a factor 10 covers their looseness).
   for (int other = 1; other < 3; ++other) {
@@ -235,8 +308,7 @@ TEST_CASE("doubling with the Cayley parameter at an eigenvalue of A reports no s
   CHECK_THROWS_AS(beamlqr::control::care_doubling<double>(A, G, Q, 1.0, 0), std::invalid_argument);
 }
 
-TEST_CASE("Schur method: a defective stable eigenvalue takes the reordered Schur form",
-          "[care]") {
+TEST_CASE("Schur method: a defective stable eigenvalue takes the reordered Schur form", "[care]") {
   // A = -I + N (a Jordan block at -1), B = 0: the Hamiltonian's stable eigenvalue -1 is
   // defective, its eigenvectors cannot span the stable subspace, and P is the Lyapunov
   // solution of A^T P + P A + I = 0: P = [1/2, 1/4; 1/4, 3/4] (by hand, entrywise).
@@ -250,8 +322,8 @@ TEST_CASE("Schur method: a defective stable eigenvalue takes the reordered Schur
   CHECK(result.reordered_schur_form);
   CHECK(relative_difference(result.P, P_exact) <= kClosedFormTolerance);
   // A well-separated spectrum keeps the eigenvector basis.
-  const CareResult scalar_case =
-      solve_care(scalar(1.0), scalar(1.0), scalar(1.0), scalar(1.0), with_method(CareMethod::Schur));
+  const CareResult scalar_case = solve_care(scalar(1.0), scalar(1.0), scalar(1.0), scalar(1.0),
+                                            with_method(CareMethod::Schur));
   CHECK_FALSE(scalar_case.reordered_schur_form);
 }
 

@@ -92,6 +92,35 @@ TEST_CASE("adjoint Lyapunov equation A X + X A^T + Q = 0", "[lyapunov]") {
   CHECK((X - reference).norm() <= 256 * static_cast<double>(n) * kEpsilon * reference.norm());
 }
 
+TEST_CASE("block-diagonal quasi-triangular forms: decoupled solve and its adjoint", "[lyapunov]") {
+  // The eigenvalue block form of a diagonalizable matrix: 1 x 1 blocks and normal 2 x 2
+  // blocks [a, b; -b, a], in an order that mixes both; T Y + Y T^T = C is solved by the
+  // adjoint kernel. Same operator conditioning as the Kronecker test above (sep ~ 1).
+  const Eigen::Index n = 7;
+  MatrixXd T = MatrixXd::Zero(n, n);
+  T(0, 0) = -0.7;
+  T.block(1, 1, 2, 2) << -0.4, 2.5, -2.5, -0.4;
+  T(3, 3) = -1.9;
+  T.block(4, 4, 2, 2) << -1.1, 0.6, -0.6, -1.1;
+  T(6, 6) = -0.3;
+  const MatrixXd C = symmetric_weight(n);
+  MatrixXd Y = C;
+  beamlqr::control::solve_quasi_triangular_lyapunov<double>(T, Y);
+  MatrixXd reference = kronecker_lyapunov(T, -C);  // T^T Y + Y T = C
+  CHECK((Y - reference).norm() <= 256 * static_cast<double>(n) * kEpsilon * reference.norm());
+  MatrixXd Z = C;
+  beamlqr::control::solve_quasi_triangular_lyapunov_adjoint<double>(T, Z);
+  reference = kronecker_lyapunov(T.transpose(), -C);  // T Z + Z T^T = C
+  CHECK((Z - reference).norm() <= 256 * static_cast<double>(n) * kEpsilon * reference.norm());
+  // A coupled (upper quasi-triangular, not block-diagonal) form takes the general path.
+  T(0, 4) = 0.8;
+  T(3, 6) = -0.5;
+  Y = C;
+  beamlqr::control::solve_quasi_triangular_lyapunov<double>(T, Y);
+  reference = kronecker_lyapunov(T, -C);
+  CHECK((Y - reference).norm() <= 256 * static_cast<double>(n) * kEpsilon * reference.norm());
+}
+
 TEST_CASE("Lyapunov solver in long double", "[lyapunov]") {
   using Matrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
   const Eigen::Index n = 9;

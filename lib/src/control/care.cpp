@@ -9,6 +9,7 @@
 #include "beamlqr/control/care_doubling.hpp"
 #include "beamlqr/control/care_sign_function.hpp"
 #include "beamlqr/control/lyapunov.hpp"
+#include "closed_loop_lyapunov.hpp"
 #include "hamiltonian_balancing.hpp"
 #include "lapack_inverse.hpp"
 #include "real_schur.hpp"
@@ -17,6 +18,7 @@
 namespace beamlqr::control {
 namespace {
 
+using detail::ClosedLoopLyapunov;
 using Matrix = Eigen::MatrixXd;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
@@ -88,8 +90,14 @@ RiccatiData prepare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Ma
     data.Q = (data.Q + data.Q.transpose().eval()) / 2.0;
   }
   // Q >= 0 to working precision: eigenvalues above -n eps ||Q||_2 are round-off of zero.
+  // A diagonal Q (the usual state weight) has its diagonal for eigenvalues.
+  const bool q_diagonal =
+      (data.Q.array() != 0.0).count() == (data.Q.diagonal().array() != 0.0).count();
   const Eigen::VectorXd q_eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Matrix>(data.Q, Eigen::EigenvaluesOnly).eigenvalues();
+      q_diagonal
+          ? Eigen::VectorXd(data.Q.diagonal())
+          : Eigen::VectorXd(Eigen::SelfAdjointEigenSolver<Matrix>(data.Q, Eigen::EigenvaluesOnly)
+                                .eigenvalues());
   const double q_smallest = q_eigenvalues.minCoeff();
   const double q_norm = std::max(-q_smallest, q_eigenvalues.maxCoeff());
   const double q_floor = -4.0 * static_cast<double>(n) * kEpsilon * q_norm;
@@ -138,42 +146,6 @@ Residual riccati_residual(const Matrix& A, const Matrix& Bt, const Matrix& Q, co
       "there is not stabilizable by B or not detectable through Q)");
 }
 
-// Solves Ac^T X + X Ac + R = 0 for the closed loop Ac = A - G P0 at a method's solution P0,
-// from a quasi-triangular T and a basis V with Ac V = V T: with Y = V^T X V the equation is
-// T^T Y + Y T = -V^T R V, Bartels-Stewart on T (Bartels & Stewart 1972). V is either the
-// orthogonal Schur vectors of Ac, or the top block X1 of a basis of the Hamiltonian's stable
-// subspace with H X = X T, for which A X1 - G X2 = X1 T makes Ac = X1 T X1^-1 at
-// P0 = X2 X1^-1, so that the Schur method's refinement needs no factorization of its own.
-class ClosedLoopLyapunov {
- public:
-  static ClosedLoopLyapunov orthogonal(Matrix T, Matrix U) {
-    return ClosedLoopLyapunov(std::move(T), std::move(U), {});
-  }
-  /// Ac = V T V^-1, given V^-1 (V well conditioned: rcond(X1) > sqrt(eps) checked).
-  static ClosedLoopLyapunov similar(Matrix T, Matrix V, Matrix V_inverse) {
-    return ClosedLoopLyapunov(std::move(T), std::move(V), std::move(V_inverse));
-  }
-
-  /// X with Ac^T X + X Ac + R = 0 (R symmetric): X = V^-T Y V^-1.
-  /// @throws beamlqr::NumericalError if lambda_i + lambda_j ~ 0 for eigenvalues of T.
-  [[nodiscard]] Matrix solve(const Matrix& R) const {
-    Matrix Y = -symmetric_part(basis_.transpose() * R * basis_);
-    solve_quasi_triangular_lyapunov<double>(schur_form_, Y);
-    if (!basis_inverse_) return symmetric_part(basis_ * Y * basis_.transpose());
-    return symmetric_part(basis_inverse_->transpose() * Y * *basis_inverse_);
-  }
-
- private:
-  ClosedLoopLyapunov(Matrix T, Matrix V, std::optional<Matrix> V_inverse)
-      : schur_form_(std::move(T)), basis_(std::move(V)), basis_inverse_(std::move(V_inverse)) {}
-
-  static Matrix symmetric_part(const Matrix& M) { return (M + M.transpose()) / 2.0; }
-
-  Matrix schur_form_;
-  Matrix basis_;
-  std::optional<Matrix> basis_inverse_;  // empty: V orthogonal, V^-1 = V^T
-};
-
 struct MethodSolution {
   Matrix P;
   int iterations = 0;
@@ -191,14 +163,12 @@ std::optional<MethodSolution> graph_solution(const Matrix& X, Matrix T, double m
                                              double* rcond) {
   const Eigen::Index n = X.cols();
   Matrix X1 = X.topRows(n);
-  const Eigen::PartialPivLU<Matrix> lu(X1.transpose());
-  *rcond = lu.rcond();
-  if (!(*rcond > min_rcond)) return std::nullopt;
+  std::optional<Matrix> X1_inverse = detail::inverse_if_conditioned(X1, min_rcond, rcond);
+  if (!X1_inverse) return std::nullopt;
   MethodSolution solution;
-  solution.P = lu.solve(X.bottomRows(n).transpose()).transpose();
-  Matrix X1_inverse = lu.inverse().transpose();
+  solution.P = X.bottomRows(n) * *X1_inverse;
   solution.closed_loop =
-      ClosedLoopLyapunov::similar(std::move(T), std::move(X1), std::move(X1_inverse));
+      ClosedLoopLyapunov::similar(std::move(T), std::move(X1), std::move(*X1_inverse));
   return solution;
 }
 
@@ -215,9 +185,9 @@ MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q)
   detail::RealSchurForm schur = detail::real_schur(H);
   const auto stable = (schur.eigenvalues.real().array() < 0.0).count();
   if (stable != n) {
-    throw_no_stabilizing_solution(std::to_string(stable) +
-                                  " Hamiltonian eigenvalues have Re < 0, not n = " +
-                                  std::to_string(n));
+    throw_no_stabilizing_solution(
+        std::to_string(stable) +
+        " Hamiltonian eigenvalues have Re < 0, not n = " + std::to_string(n));
   }
   double rcond = 0.0;
   {
@@ -360,23 +330,38 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
     if (at_floor) break;
   }
 
-  // A - B F = D (A~ - G~ P~) D^-1: the poles are those of the balanced closed loop, of the
-  // P returned (a Hamiltonian eigenvalue at the imaginary axis shows here as a pole with
-  // Re >= 0 exactly, where the ordered Schur form could have put it at -1e-16).
+  // A - B F = D (A~ - G~ P~) D^-1: the poles are those of the balanced closed loop of the P
+  // returned. The Schur method's eigenvector basis gives them as the stable Hamiltonian
+  // eigenvalues with a Bauer-Fike bound, taken when the bound proves every pole in the open
+  // left half-plane. Otherwise (the other methods, the reordered form, or a pole the bound
+  // cannot separate from the imaginary axis) they come from the real Schur form of the
+  // closed loop itself, where a Hamiltonian eigenvalue at the imaginary axis shows as a pole
+  // with Re >= 0 exactly (the ordered Schur form could have put it at -1e-16).
   const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
   if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
-  // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).
-  const Matrix closed_loop_form =
-      detail::real_schur(closed_loop, detail::SchurVectors::Skip)
-          .schur_form;
-  result.closed_loop_poles = quasi_triangular_eigenvalues<double>(closed_loop_form);
+  std::optional<detail::BoundedPoles> bounded =
+      solution.closed_loop ? solution.closed_loop->bounded_poles(closed_loop) : std::nullopt;
+  std::optional<Matrix> closed_loop_form;
+  if (bounded && bounded->values.real().maxCoeff() + bounded->error_bound < 0.0) {
+    result.closed_loop_poles = std::move(bounded->values);
+    result.pole_error_bound = bounded->error_bound;
+  } else {
+    // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).
+    closed_loop_form = detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form;
+    result.closed_loop_poles = quasi_triangular_eigenvalues<double>(*closed_loop_form);
+  }
   const double max_real_part = result.closed_loop_poles.real().maxCoeff();
   if (converged && !(max_real_part < 0.0)) {
     throw_no_stabilizing_solution("the closed loop A - B F has a pole with real part " +
                                   detail::to_text(max_real_part));
   }
   if (options.estimate_condition && max_real_part < 0.0) {
-    const double sep_inverse = lyapunov_inverse_norm_estimate<double>(closed_loop_form);
+    // From the closed loop's Schur form, or else from the refinement operator at the
+    // method's P0, whose sep differs from that at the refined P by at most 2 ||G (P - P0)||
+    // (relative 1e-10 on the beam models): far inside the estimate's own 15%.
+    const double sep_inverse = closed_loop_form
+                                   ? lyapunov_inverse_norm_estimate<double>(*closed_loop_form)
+                                   : solution.closed_loop->inverse_norm_estimate();
     const double p_norm = norm_or_one(P.norm());
     result.condition_estimate =
         sep_inverse * (Q.norm() + 2.0 * A.norm() * p_norm + G.norm() * p_norm * p_norm) / p_norm;

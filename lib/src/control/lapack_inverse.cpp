@@ -32,20 +32,48 @@ bool factor_with_log_determinant(Eigen::MatrixXd& matrix, std::vector<int>& pivo
   return true;
 }
 
+// Replaces the LU factors of a matrix (from dgetrf) by its inverse; false on failure.
+bool invert_factored(Eigen::MatrixXd& factors, const std::vector<int>& pivots) {
+  const int n = static_cast<int>(factors.rows());
+  int info = 0, lwork = -1;
+  double optimal = 0.0;
+  dgetri_(&n, factors.data(), &n, pivots.data(), &optimal, &lwork, &info);
+  lwork = static_cast<int>(optimal);
+  std::vector<double> work(static_cast<std::size_t>(lwork > 1 ? lwork : 1));
+  dgetri_(&n, factors.data(), &n, pivots.data(), work.data(), &lwork, &info);
+  return info == 0 && factors.allFinite();
+}
+
+// Reciprocal 1-norm condition estimate from the LU factors and ||M||_1; 0 on failure.
+double reciprocal_condition(const Eigen::MatrixXd& factors, double one_norm) {
+  const int n = static_cast<int>(factors.rows());
+  std::vector<double> work(4 * static_cast<std::size_t>(n));
+  std::vector<int> iwork(static_cast<std::size_t>(n));
+  double rcond = 0.0;
+  int info = 0;
+  dgecon_("1", &n, factors.data(), &n, &one_norm, &rcond, work.data(), iwork.data(), &info, 1);
+  return info == 0 ? rcond : 0.0;
+}
+
 }  // namespace
 
 bool LapackInverse::operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const {
-  const int n = static_cast<int>(matrix.rows());
   std::vector<int> pivots;
-  int info = 0;
   if (!factor_with_log_determinant(matrix, pivots, log_abs_determinant)) return false;
-  int lwork = -1;
-  double optimal = 0.0;
-  dgetri_(&n, matrix.data(), &n, pivots.data(), &optimal, &lwork, &info);
-  lwork = static_cast<int>(optimal);
-  std::vector<double> work(static_cast<std::size_t>(lwork > 1 ? lwork : 1));
-  dgetri_(&n, matrix.data(), &n, pivots.data(), work.data(), &lwork, &info);
-  return info == 0 && matrix.allFinite();
+  return invert_factored(matrix, pivots);
+}
+
+std::optional<Eigen::MatrixXd> inverse_if_conditioned(const Eigen::MatrixXd& matrix,
+                                                      double min_rcond, double* rcond) {
+  const int n = static_cast<int>(matrix.rows());
+  const double one_norm = matrix.cwiseAbs().colwise().sum().maxCoeff();
+  Eigen::MatrixXd factors = matrix;
+  std::vector<int> pivots(static_cast<std::size_t>(n));
+  int info = 0;
+  dgetrf_(&n, &n, factors.data(), &n, pivots.data(), &info);
+  *rcond = info == 0 ? reciprocal_condition(factors, one_norm) : 0.0;
+  if (!(*rcond > min_rcond) || !invert_factored(factors, pivots)) return std::nullopt;
+  return factors;
 }
 
 bool LapackDoublingKernels::solve(Eigen::MatrixXd& matrix, Eigen::MatrixXd& rhs) const {
@@ -56,11 +84,8 @@ bool LapackDoublingKernels::solve(Eigen::MatrixXd& matrix, Eigen::MatrixXd& rhs)
   int info = 0;
   dgetrf_(&n, &n, matrix.data(), &n, pivots.data(), &info);
   if (info != 0) return false;
-  std::vector<double> work(4 * static_cast<std::size_t>(n));
-  std::vector<int> iwork(static_cast<std::size_t>(n));
-  double rcond = 0.0;
-  dgecon_("1", &n, matrix.data(), &n, &one_norm, &rcond, work.data(), iwork.data(), &info, 1);
-  if (info != 0 || !(rcond > std::numeric_limits<double>::epsilon())) return false;
+  const double rcond = reciprocal_condition(matrix, one_norm);
+  if (!(rcond > std::numeric_limits<double>::epsilon())) return false;
   dgetrs_("N", &n, &columns, matrix.data(), &n, pivots.data(), rhs.data(), &n, &info, 1);
   return info == 0 && rhs.allFinite();
 }

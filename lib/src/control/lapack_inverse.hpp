@@ -1,10 +1,11 @@
 #pragma once
 /// @file
-/// Private: LAPACK LU (dgetrf, OpenBLAS on Debian) for the double-precision iterations: the
-/// in-place inverse of the sign-function iteration and the linear solve of the doubling
-/// algorithm.
+/// Private: LAPACK LU (dgetrf, OpenBLAS on Debian) for the double-precision CARE methods:
+/// the in-place inverse of the sign-function iteration, the conditioned inverse of the Schur
+/// method's basis X1 and the linear solve of the doubling algorithm.
 
 #include <Eigen/Dense>
+#include <optional>
 
 namespace beamlqr::control::detail {
 
@@ -14,6 +15,12 @@ namespace beamlqr::control::detail {
 struct LapackInverse {
   bool operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const;
 };
+
+/// X^-1 (dgetrf + dgecon + dgetri) when the reciprocal 1-norm condition estimate of X
+/// exceeds min_rcond; empty otherwise (a singular X included: rcond = 0). *rcond reports
+/// the estimate.
+std::optional<Eigen::MatrixXd> inverse_if_conditioned(const Eigen::MatrixXd& matrix,
+                                                      double min_rcond, double* rcond);
 
 /// The dense kernels of care_doubling in LAPACK/BLAS (dgetrf + dgecon + dgetrs, dgemm):
 /// same contract as EigenDoublingKernels<double>, several times faster (OpenBLAS uses the

@@ -59,6 +59,12 @@ struct CareResult {
   Eigen::MatrixXd P;                   ///< stabilizing solution, exactly symmetric
   Eigen::MatrixXd gain;                ///< F = R^-1 (B^T P + N^T); u = -F x
   Eigen::VectorXcd closed_loop_poles;  ///< eigenvalues of A - B F, all with Re < 0
+  /// Every eigenvalue of A - B F lies within this distance of one of closed_loop_poles. The
+  /// Schur method on a diagonalizable stable part reports the stable Hamiltonian eigenvalues
+  /// with a Bauer-Fike bound (Bauer & Fike 1960) that proves them stable, and skips the
+  /// closed loop's own Schur form; NaN when the poles are the eigenvalues of the computed
+  /// A - B F (LAPACK dgees, backward stable, no bound attached).
+  double pole_error_bound = std::numeric_limits<double>::quiet_NaN();
   /// ||A^T P + P A - P G P + Q||_F / (||Q||_F + 2||A^T P||_F + ||P G P||_F), G = B R^-1 B^T
   /// (with N: of the equivalent equation with A - B R^-1 N^T, Q - N R^-1 N^T).
   double relative_residual = std::numeric_limits<double>::quiet_NaN();

@@ -39,6 +39,13 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
     k += (k + 1 < n && T(k + 1, k) != Scalar(0)) ? 2 : 1;
   }
   start(blocks) = n;
+  // A block-diagonal T (the eigenvalue block form of a diagonalizable matrix) decouples the
+  // equation into independent block pairs: the coupling products below would only add zeros.
+  bool block_diagonal = true;
+  for (Eigen::Index b = 1; b < blocks && block_diagonal; ++b) {
+    const Eigen::Index column = start(b), width = start(b + 1) - column;
+    block_diagonal = T.block(0, column, column, width).cwiseAbs().maxCoeff() == Scalar(0);
+  }
   const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> Tt = T.transpose();
   // A block pair whose Kronecker matrix has a pivot below this is treated as singular: it
   // is the perturbation of lambda_i + lambda_j that rounding T's entries alone can produce
@@ -52,7 +59,7 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
   // each Y_kj is solved.
   for (Eigen::Index bj = 0; bj < blocks; ++bj) {
     const Eigen::Index cj = start(bj), sj = start(bj + 1) - cj, below = n - cj;
-    if (cj > 0) {
+    if (cj > 0 && !block_diagonal) {
       C.block(cj, cj, below, sj).noalias() -= C.block(cj, 0, below, cj) * T.block(0, cj, cj, sj);
       C.block(cj, cj, below, sj).noalias() -=
           T.block(0, cj, cj, below).transpose() * C.block(0, cj, cj, sj);
@@ -90,7 +97,7 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
       // Rank-si update of the rest of the column block, as contiguous axpys on columns of
       // T^T (a 2 x 2 right factor is too small for a dgemm call to pay).
       const Eigen::Index next = ri + si, rest = n - next;
-      for (Eigen::Index q = 0; q < sj && rest > 0; ++q)
+      for (Eigen::Index q = 0; q < sj && rest > 0 && !block_diagonal; ++q)
         for (Eigen::Index p = 0; p < si; ++p)
           C.col(cj + q).segment(next, rest) -= Yij(p, q) * Tt.col(ri + p).segment(next, rest);
     }
@@ -126,33 +133,58 @@ template <class Scalar>
   return values;
 }
 
-/// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for the Lyapunov operator
-/// Omega(X) = A^T X + X A on symmetric matrices in the Frobenius norm, from the real Schur
-/// form T of A alone (the norm is the same in Schur coordinates, U being orthogonal), by
-/// `iterations` steps of the power method on Omega^-* Omega^-1 (2 iterations - Omega^-1,
-/// Omega^-*, Omega^-1: three quasi-triangular solves - come within 15% of the converged
-/// value on the beam models; the first Omega^-1 alone, from a generic start, can be 50x low).
-template <class Scalar>
-[[nodiscard]] Scalar lyapunov_inverse_norm_estimate(
-    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& schur_form, int iterations = 2) {
-  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  const Eigen::Index n = schur_form.rows();
-  const Matrix flipped_form = schur_form.transpose().reverse();
+/// Estimate (a lower bound) of ||Omega^-1||_F for a Lyapunov operator Omega on symmetric
+/// n x n matrices, by `iterations` steps of the power method on Omega^-* Omega^-1, given
+/// `solve(X)` that overwrites X by +-Omega^-1(X) and `solve_adjoint(X)` by +-Omega^-*(X)
+/// (the sign does not change a norm). 2 iterations - Omega^-1, Omega^-*, Omega^-1: three
+/// solves - come within 15% of the converged value on the beam models; the first Omega^-1
+/// alone, from a generic start, can be 50x low.
+template <class Matrix, class Solve, class SolveAdjoint>
+[[nodiscard]] typename Matrix::Scalar lyapunov_operator_inverse_norm_estimate(
+    Eigen::Index n, const Solve& solve, const SolveAdjoint& solve_adjoint, int iterations = 2) {
+  using Scalar = typename Matrix::Scalar;
   Matrix X = Matrix::Ones(n, n) + Matrix::Identity(n, n);
   X /= X.norm();
   Scalar estimate(0);
   for (int k = 0; k < iterations; ++k) {
     Matrix Y = X;
-    solve_quasi_triangular_lyapunov<Scalar>(schur_form, Y);
+    solve(Y);
     const Scalar y_norm = Y.norm();
     if (y_norm > estimate) estimate = y_norm;
     if (k + 1 == iterations) break;  // the adjoint step would only start another iteration
-    Matrix flipped = (Y / y_norm).reverse();
-    solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
-    X = flipped.reverse();
+    X = Y / y_norm;
+    solve_adjoint(X);
     X /= X.norm();
   }
   return estimate;
+}
+
+/// Solves T Y + Y T^T = C in place for an upper quasi-triangular T (the adjoint of
+/// solve_quasi_triangular_lyapunov): with the reversal permutation Pi it is
+/// S^T Y' + Y' S = C' for the upper quasi-triangular S = Pi T^T Pi, Y' = Pi Y Pi.
+template <class Scalar>
+void solve_quasi_triangular_lyapunov_adjoint(
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& T,
+    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& C) {
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> flipped_form =
+      T.transpose().reverse();
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> flipped = C.reverse();
+  solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
+  C = flipped.reverse();
+}
+
+/// Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for Omega(X) = A^T X + X A on
+/// symmetric matrices in the Frobenius norm, from the real Schur form T of A alone (the norm
+/// is the same in Schur coordinates, U being orthogonal).
+template <class Scalar>
+[[nodiscard]] Scalar lyapunov_inverse_norm_estimate(
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& schur_form, int iterations = 2) {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  return lyapunov_operator_inverse_norm_estimate<Matrix>(
+      schur_form.rows(),
+      [&schur_form](Matrix& X) { solve_quasi_triangular_lyapunov<Scalar>(schur_form, X); },
+      [&schur_form](Matrix& X) { solve_quasi_triangular_lyapunov_adjoint<Scalar>(schur_form, X); },
+      iterations);
 }
 
 /// Bartels-Stewart solver for A^T X + X A + Q = 0 that keeps the real Schur form
@@ -193,18 +225,13 @@ class LyapunovSolverT {
     return X;
   }
 
-  /// X with A X + X A^T + Q = 0, the adjoint equation (used by norm estimators). With the
-  /// reversal permutation Pi, T Y + Y T^T = C becomes S^T Y' + Y' S = C' for the upper
-  /// quasi-triangular S = Pi T^T Pi, Y' = Pi Y Pi.
+  /// X with A X + X A^T + Q = 0, the adjoint equation (used by norm estimators).
   [[nodiscard]] Matrix solve_adjoint(const Matrix& Q) const {
     check_size(Q);
-    const Matrix flipped_form = schur_form_.transpose().reverse();
     Matrix C = -(schur_vectors_.transpose() * Q * schur_vectors_);
     symmetrize(C);
-    Matrix flipped = C.reverse();
-    solve_quasi_triangular_lyapunov<Scalar>(flipped_form, flipped);
-    const Matrix Y = flipped.reverse();
-    Matrix X = schur_vectors_ * Y * schur_vectors_.transpose();
+    solve_quasi_triangular_lyapunov_adjoint<Scalar>(schur_form_, C);
+    Matrix X = schur_vectors_ * C * schur_vectors_.transpose();
     symmetrize(X);
     return X;
   }
