@@ -11,6 +11,8 @@ beamlqr_add_benchmark(bench_spectrum SOURCES spectrum_benchmark.cpp LIBS beamlqr
 # left out) on the finite element beam.
 beamlqr_add_benchmark(bench_care SOURCES care_benchmark.cpp
   LIBS beamlqr::control beamlqr::studies)
+# The Hamiltonian Schur-form row times the library's private balancing and dgees wrapper.
+target_include_directories(bench_care PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/control)
 find_library(BEAMLQR_SLICOT_LIBRARY NAMES slicot)
 if(BEAMLQR_SLICOT_LIBRARY)
   target_link_libraries(bench_care PRIVATE ${BEAMLQR_SLICOT_LIBRARY} LAPACK::LAPACK)

@@ -1,7 +1,9 @@
 // Cost and accuracy of the CARE solvers on the finite element beam as the element count
 // grows: solve_care with each method, SLICOT's SB02OD (generalized Schur on the extended
 // pencil) and SB02MD (Schur on the Hamiltonian, SCAL = 'G') on the same matrices in the same
-// run, and one dense (2n) x (2n) product as the floor of a dense O(n^3) method.
+// run, one dense (2n) x (2n) product as the floor of a dense O(n^3) method, and the real
+// Schur form of the balanced Hamiltonian alone (LAPACK dgees), the Schur method's own floor
+// (a white-box row: it uses the library's private balancing and dgees wrapper).
 //
 //   bench_care [--large] [--benchmark_out=care.json --benchmark_out_format=json]
 //   bench_care [--large] --export-problems=DIR
@@ -30,6 +32,8 @@
 
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"
+#include "hamiltonian_balancing.hpp"  // private (lib/src/control): the white-box floor row
+#include "real_schur.hpp"
 
 #ifdef BEAMLQR_HAVE_SLICOT
 extern "C" {
@@ -98,6 +102,25 @@ void run_solve_care(benchmark::State& state, beamlqr::control::CareMethod method
   state.counters["newton_steps"] = result.refinement_steps;
   state.counters["condition"] = result.condition_estimate;
   state.counters["forward_error"] = result.forward_error_estimate;
+}
+
+// The Schur method's floor: the unordered real Schur form, with vectors, of the Hamiltonian
+// solve_care factors (balanced as it balances it).
+void BM_HamiltonianSchurForm(benchmark::State& state) {
+  const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
+  const Eigen::MatrixXd Bt = problem.R.llt().matrixL().solve(problem.B.transpose());
+  const Eigen::VectorXd d = beamlqr::control::detail::balance_hamiltonian(problem.A, Bt, problem.Q);
+  const Eigen::MatrixXd A = d.cwiseInverse().asDiagonal() * problem.A * d.asDiagonal();
+  const Eigen::MatrixXd Bt_balanced = Bt * d.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd Q = d.asDiagonal() * problem.Q * d.asDiagonal();
+  const Eigen::Index n = A.rows();
+  Eigen::MatrixXd H(2 * n, 2 * n);
+  H << A, -Bt_balanced.transpose() * Bt_balanced, -Q, -A.transpose();
+  for (auto _ : state) {
+    const beamlqr::control::detail::RealSchurForm form = beamlqr::control::detail::real_schur(H);
+    benchmark::DoNotOptimize(form.schur_form.data());
+  }
+  set_counters(state, problem, 0.0, 0.0);
 }
 
 // The floor: one (2n) x (2n) product, n states.
@@ -247,6 +270,8 @@ void register_benchmarks() {
   benchmark::RegisterBenchmark("SlicotSB02OD", BM_SlicotSB02OD)->Apply(element_counts);
   benchmark::RegisterBenchmark("SlicotSB02MD", BM_SlicotSB02MD)->Apply(element_counts);
 #endif
+  benchmark::RegisterBenchmark("HamiltonianSchurForm", BM_HamiltonianSchurForm)
+      ->Apply(element_counts);
   benchmark::RegisterBenchmark("DenseProduct", BM_DenseProduct)->Apply(element_counts);
 }
 

@@ -231,6 +231,7 @@ def care_benchmark_table(argument=""):
             slicot = entries.get(("SlicotSB02OD", scenario, elements))
             scipy = entries.get(("SciPyCare", scenario, elements))
             floor = entries.get(("DenseProduct", scenario, elements))
+            schur_form = entries.get(("HamiltonianSchurForm", scenario, elements))
             for method in ours:
                 run = entries.get((method, scenario, elements))
                 if run is None:
@@ -240,6 +241,8 @@ def care_benchmark_table(argument=""):
                        fmt(run["relative_residual"], 2)]
                 row += reference_columns(slicot, run) + reference_columns(scipy, run)
                 row.append(fmt(run["cpu_time"] / floor["cpu_time"], 3) + "×" if floor else "–")
+                row.append(fmt(run["cpu_time"] / schur_form["cpu_time"], 3) + "×"
+                           if schur_form else "–")
                 body.append(row)
     note = (f"\n\nMachine: {context.get('num_cpus')} CPUs at {context.get('mhz_per_cpu')} MHz, "
             f"load average {', '.join(fmt(x, 2) for x in context.get('load_avg', []))} at the "
@@ -247,7 +250,8 @@ def care_benchmark_table(argument=""):
             f"({context.get('date', '')}).")
     return table(["scenario", "elements", "states", "method", "time", "relative residual",
                   "SB02OD time", "SB02OD residual", "SB02OD ÷ ours",
-                  "SciPy time", "SciPy residual", "SciPy ÷ ours", "ours ÷ (2n)² GEMM"],
+                  "SciPy time", "SciPy residual", "SciPy ÷ ours", "ours ÷ (2n)² GEMM",
+                  "ours ÷ Schur form of H"],
                  body) + note
 
 

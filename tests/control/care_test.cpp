@@ -33,6 +33,13 @@ CareOptions with_method(CareMethod method) {
   return options;
 }
 
+// The Sec. 3.4 problem of the finite element beam (Table 1 parameters) at a given size.
+beamlqr::studies::LqrProblem beam_problem(beamlqr::studies::LqrScenario scenario, int elements) {
+  beamlqr::fem::BeamParameters parameters;
+  parameters.elements = elements;
+  return beamlqr::studies::make_lqr_problem(scenario, parameters);
+}
+
 double relative_difference(const MatrixXd& computed, const MatrixXd& exact) {
   return (computed - exact).norm() / exact.norm();
 }
@@ -161,10 +168,7 @@ TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][b
   const beamlqr::studies::LqrScenario scenario =
       GENERATE(beamlqr::studies::LqrScenario::Distributed, beamlqr::studies::LqrScenario::Point);
   const int elements = GENERATE(3, 5, 10);
-  beamlqr::fem::BeamParameters parameters;
-  parameters.elements = elements;
-  const beamlqr::studies::LqrProblem problem =
-      beamlqr::studies::make_lqr_problem(scenario, parameters);
+  const beamlqr::studies::LqrProblem problem = beam_problem(scenario, elements);
   const Eigen::Index n = problem.A.rows();
   CareResult results[3];
   int k = 0;
@@ -253,10 +257,8 @@ TEST_CASE("CARE with a cross term equals the completed-square problem", "[care]"
 }
 
 TEST_CASE("sign-function iteration limit is a status, not an exception", "[care]") {
-  beamlqr::fem::BeamParameters parameters;
-  parameters.elements = 5;
   const beamlqr::studies::LqrProblem problem =
-      beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed, parameters);
+      beam_problem(beamlqr::studies::LqrScenario::Distributed, 5);
   CareOptions options;
   options.method = CareMethod::SignFunction;
   options.max_iterations = 2;
@@ -268,10 +270,8 @@ TEST_CASE("sign-function iteration limit is a status, not an exception", "[care]
 }
 
 TEST_CASE("doubling iteration limit is a status, not an exception", "[care]") {
-  beamlqr::fem::BeamParameters parameters;
-  parameters.elements = 5;
   const beamlqr::studies::LqrProblem problem =
-      beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Point, parameters);
+      beam_problem(beamlqr::studies::LqrScenario::Point, 5);
   CareOptions options;
   options.method = CareMethod::Doubling;
   // Unlimited, the beam needs more than 5 steps (checked first, so the limit is reached).

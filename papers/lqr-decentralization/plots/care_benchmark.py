@@ -27,6 +27,7 @@ LABELS = {
     "SlicotSB02OD": "SLICOT SB02OD",
     "SciPyCare": "SciPy solve_continuous_are",
     "SlicotSB02MD": "SLICOT SB02MD (SCAL='G')",
+    "HamiltonianSchurForm": "Schur form of the Hamiltonian alone (dgees)",
     "DenseProduct": "one (2n)x(2n) product (floor)",
 }
 STYLES = {
@@ -38,6 +39,7 @@ STYLES = {
     "SlicotSB02OD": ("tab:red", "^", "-"),
     "SciPyCare": ("tab:brown", "P", "-"),
     "SlicotSB02MD": ("tab:purple", "v", "-"),
+    "HamiltonianSchurForm": ("black", "+", "--"),
     "DenseProduct": ("tab:gray", "x", "--"),
 }
 UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
@@ -81,7 +83,7 @@ def plot(series, figures, quantity, name):
             points = series.get((method, scenario))
             if not points:
                 continue
-            if quantity == "residual" and method == "DenseProduct":
+            if quantity == "residual" and method in ("DenseProduct", "HamiltonianSchurForm"):
                 continue
             if quantity == "residual" and method.endswith("NoCondition"):
                 continue  # same solution as the method with the estimate

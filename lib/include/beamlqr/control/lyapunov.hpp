@@ -216,24 +216,14 @@ class LyapunovSolverT {
   /// @throws std::invalid_argument on a size mismatch; beamlqr::NumericalError if the
   ///         equation is singular (lambda_i + lambda_j ~ 0).
   [[nodiscard]] Matrix solve(const Matrix& Q) const {
-    check_size(Q);
-    Matrix C = -(schur_vectors_.transpose() * Q * schur_vectors_);
-    symmetrize(C);
-    solve_quasi_triangular_lyapunov<Scalar>(schur_form_, C);
-    Matrix X = schur_vectors_ * C * schur_vectors_.transpose();
-    symmetrize(X);
-    return X;
+    return solve_in_schur_coordinates(
+        Q, [this](Matrix& C) { solve_quasi_triangular_lyapunov<Scalar>(schur_form_, C); });
   }
 
   /// X with A X + X A^T + Q = 0, the adjoint equation (used by norm estimators).
   [[nodiscard]] Matrix solve_adjoint(const Matrix& Q) const {
-    check_size(Q);
-    Matrix C = -(schur_vectors_.transpose() * Q * schur_vectors_);
-    symmetrize(C);
-    solve_quasi_triangular_lyapunov_adjoint<Scalar>(schur_form_, C);
-    Matrix X = schur_vectors_ * C * schur_vectors_.transpose();
-    symmetrize(X);
-    return X;
+    return solve_in_schur_coordinates(
+        Q, [this](Matrix& C) { solve_quasi_triangular_lyapunov_adjoint<Scalar>(schur_form_, C); });
   }
 
   /// Eigenvalues of A, read from the diagonal blocks of T.
@@ -252,6 +242,19 @@ class LyapunovSolverT {
   }
 
  private:
+  // X = U Y U^T with `kernel` solving the quasi-triangular equation for Y in place, from
+  // C = -U^T Q U.
+  template <class Kernel>
+  Matrix solve_in_schur_coordinates(const Matrix& Q, const Kernel& kernel) const {
+    check_size(Q);
+    Matrix C = -(schur_vectors_.transpose() * Q * schur_vectors_);
+    symmetrize(C);
+    kernel(C);
+    Matrix X = schur_vectors_ * C * schur_vectors_.transpose();
+    symmetrize(X);
+    return X;
+  }
+
   void check_size(const Matrix& Q) const {
     require(Q.rows() == schur_form_.rows() && Q.cols() == schur_form_.rows(),
             "LyapunovSolver: Q must be " + std::to_string(schur_form_.rows()) + " x " +
