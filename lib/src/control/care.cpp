@@ -342,13 +342,18 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
   std::optional<detail::BoundedPoles> bounded =
       solution.closed_loop ? solution.closed_loop->bounded_poles(closed_loop) : std::nullopt;
   std::optional<Matrix> closed_loop_form;
+  // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).
+  const auto closed_loop_schur_form = [&]() -> const Matrix& {
+    if (!closed_loop_form) {
+      closed_loop_form = detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form;
+    }
+    return *closed_loop_form;
+  };
   if (bounded && bounded->values.real().maxCoeff() + bounded->error_bound < 0.0) {
     result.closed_loop_poles = std::move(bounded->values);
     result.pole_error_bound = bounded->error_bound;
   } else {
-    // Poles and sep need the Schur form T alone, not the vectors (half of dgees' work).
-    closed_loop_form = detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form;
-    result.closed_loop_poles = quasi_triangular_eigenvalues<double>(*closed_loop_form);
+    result.closed_loop_poles = quasi_triangular_eigenvalues<double>(closed_loop_schur_form());
   }
   const double max_real_part = result.closed_loop_poles.real().maxCoeff();
   if (converged && !(max_real_part < 0.0)) {
@@ -356,12 +361,16 @@ CareResult solve(const Eigen::Ref<const Matrix>& A_in, const Eigen::Ref<const Ma
                                   detail::to_text(max_real_part));
   }
   if (options.estimate_condition && max_real_part < 0.0) {
-    // From the closed loop's Schur form, or else from the refinement operator at the
-    // method's P0, whose sep differs from that at the refined P by at most 2 ||G (P - P0)||
-    // (relative 1e-10 on the beam models): far inside the estimate's own 15%.
-    const double sep_inverse = closed_loop_form
-                                   ? lyapunov_inverse_norm_estimate<double>(*closed_loop_form)
-                                   : solution.closed_loop->inverse_norm_estimate();
+    // Through the refinement operator at the method's P0 when its basis keeps the
+    // iterates' rounding (~ eps kappa^2, relative) below 1e-3, far inside the estimate's own
+    // 15% (kappa_F(X1) <= 6.3e4 on the beam models up to 200 elements: eps kappa^2 <= 1e-6);
+    // its sep differs from that at the refined P by at most 2 ||G (P - P0)||, relative
+    // 1e-10 there. Otherwise from the closed loop's Schur form.
+    const double kappa = bounded ? solution.closed_loop->basis_condition() : 0.0;
+    const bool through_basis = bounded && !closed_loop_form && kEpsilon * kappa * kappa <= 1e-3;
+    const double sep_inverse =
+        through_basis ? solution.closed_loop->inverse_norm_estimate()
+                      : lyapunov_inverse_norm_estimate<double>(closed_loop_schur_form());
     const double p_norm = norm_or_one(P.norm());
     result.condition_estimate =
         sep_inverse * (Q.norm() + 2.0 * A.norm() * p_norm + G.norm() * p_norm * p_norm) / p_norm;

@@ -77,6 +77,10 @@ double ClosedLoopLyapunov::inverse_norm_estimate() const {
       [this](Matrix& X) { X = solve_adjoint(X); });
 }
 
+double ClosedLoopLyapunov::basis_condition() const {
+  return basis_inverse_ ? basis_.norm() * basis_inverse_->norm() : 1.0;
+}
+
 std::optional<BoundedPoles> ClosedLoopLyapunov::bounded_poles(const Matrix& closed_loop) const {
   if (!basis_inverse_ || !normal_block_diagonal(schur_form_)) return std::nullopt;
   const Matrix& V = basis_;

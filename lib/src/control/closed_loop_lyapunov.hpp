@@ -35,8 +35,12 @@ class ClosedLoopLyapunov {
   [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& R) const;
   /// X with Ac X + X Ac^T + S = 0 (S symmetric), the adjoint equation.
   [[nodiscard]] Eigen::MatrixXd solve_adjoint(const Eigen::MatrixXd& S) const;
-  /// Estimate of ||Omega^-1||_F = 1/sep (lyapunov_operator_inverse_norm_estimate).
+  /// Estimate of ||Omega^-1||_F = 1/sep (lyapunov_operator_inverse_norm_estimate). Through a
+  /// non-orthogonal V its iterates carry rounding errors of relative size ~ eps
+  /// basis_condition()^2.
   [[nodiscard]] double inverse_norm_estimate() const;
+  /// ||V||_F ||V^-1||_F, an upper bound of kappa_2(V); 1 for an orthogonal V.
+  [[nodiscard]] double basis_condition() const;
 
   /// The eigenvalues of T as the poles of `closed_loop` (a nearby Ac1, e.g. at the refined
   /// P), with a Bauer-Fike bound, when T is block diagonal with normal blocks (the

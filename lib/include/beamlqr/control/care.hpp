@@ -31,8 +31,8 @@ enum class CareMethod {
 
 /// Options of solve_care; the defaults suit stiff structural models.
 struct CareOptions {
-  /// Schur is the fastest on the beam models (scripts/bench-care, one core): 15-21 sign
-  /// steps or 16-19 doubling steps on the lightly damped beam cost more than one real Schur
+  /// Schur is the fastest on the beam models (scripts/bench-care, one core): 12-21 sign
+  /// steps or 15-21 doubling steps on the lightly damped beam cost more than one real Schur
   /// form of the Hamiltonian, at 50 to 200 elements; all three are equally accurate after
   /// refinement.
   CareMethod method = CareMethod::Schur;
