@@ -25,3 +25,8 @@ beamlqr_add_benchmark(bench_eigen_kernels_blas SOURCES eigen_blas_benchmark.cpp)
 target_compile_definitions(bench_eigen_kernels_blas PRIVATE EIGEN_USE_BLAS EIGEN_USE_LAPACKE)
 target_link_libraries(bench_eigen_kernels_blas PRIVATE LAPACK::LAPACK lapacke Eigen3::Eigen)
 target_link_libraries(bench_eigen_kernels PRIVATE Eigen3::Eigen)
+
+# LU inverse vs symmetric indefinite inverses (why the sign iteration inverts by LU).
+beamlqr_add_benchmark(bench_symmetric_inverse SOURCES symmetric_inverse_benchmark.cpp
+  LIBS LAPACK::LAPACK Eigen3::Eigen)
+target_compile_definitions(bench_symmetric_inverse PRIVATE EIGEN_USE_BLAS)

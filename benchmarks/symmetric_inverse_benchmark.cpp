@@ -1,0 +1,146 @@
+// Whether the sign-function iteration should invert its symmetric iterate W = J H with a
+// symmetric indefinite factorization (Bunch-Kaufman dsytrf + dsytri2, or the bounded
+// Bunch-Kaufman dsytrf_rk + dsytri_3), which needs half the flops of the LU inverse
+// (dgetrf + dgetri) it uses, as SLICOT SB02PD suggests. Timed at the orders 2n of the beam
+// Hamiltonians, with one product of the same order and the symmetric factorization alone
+// for scale. The kernels' cost does not depend on the entries beyond the pivoting, so a
+// random symmetric indefinite matrix stands for W.
+//
+//   OPENBLAS_NUM_THREADS=1 build/release/benchmarks/bench_symmetric_inverse
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <cstddef>
+#include <vector>
+
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
+             const int* lwork, int* info);
+void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, double* work,
+             const int* lwork, int* info, std::size_t uplo_length);
+void dsytri2_(const char* uplo, const int* n, double* a, const int* lda, const int* ipiv,
+              double* work, const int* lwork, int* info, std::size_t uplo_length);
+void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
+                double* work, const int* lwork, int* info, std::size_t uplo_length);
+void dsytri_3_(const char* uplo, const int* n, double* a, const int* lda, const double* e,
+               const int* ipiv, double* work, const int* lwork, int* info,
+               std::size_t uplo_length);
+}
+
+namespace {
+
+// Symmetric and indefinite (eigenvalues of both signs, like W = J H), well conditioned.
+Eigen::MatrixXd symmetric_indefinite(int order) {
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(order, order);
+  Eigen::MatrixXd W = X + X.transpose();
+  for (int k = 0; k < order; ++k) W(k, k) += (k % 2 == 0 ? 1.0 : -1.0) * order;
+  return W;
+}
+
+// Generous workspace for every routine below (their optimal sizes are a few columns).
+int workspace_size(int order) { return 64 * order + 4096; }
+
+void require_success(benchmark::State& state, int info) {
+  if (info != 0) state.SkipWithError("LAPACK returned INFO != 0");
+}
+
+void BM_LuInverse(benchmark::State& state) {
+  const int order = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd W = symmetric_indefinite(order);
+  Eigen::MatrixXd M(order, order);
+  std::vector<int> pivots(static_cast<std::size_t>(order));
+  const int lwork = workspace_size(order);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  int info = 0;
+  for (auto _ : state) {
+    M = W;
+    dgetrf_(&order, &order, M.data(), &order, pivots.data(), &info);
+    dgetri_(&order, M.data(), &order, pivots.data(), work.data(), &lwork, &info);
+    benchmark::DoNotOptimize(M.data());
+  }
+  require_success(state, info);
+}
+
+void BM_BunchKaufmanFactor(benchmark::State& state) {
+  const int order = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd W = symmetric_indefinite(order);
+  Eigen::MatrixXd M(order, order);
+  std::vector<int> pivots(static_cast<std::size_t>(order));
+  const int lwork = workspace_size(order);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  int info = 0;
+  for (auto _ : state) {
+    M = W;
+    dsytrf_("L", &order, M.data(), &order, pivots.data(), work.data(), &lwork, &info, 1);
+    benchmark::DoNotOptimize(M.data());
+  }
+  require_success(state, info);
+}
+
+void BM_BunchKaufmanInverse(benchmark::State& state) {
+  const int order = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd W = symmetric_indefinite(order);
+  Eigen::MatrixXd M(order, order);
+  std::vector<int> pivots(static_cast<std::size_t>(order));
+  const int lwork = workspace_size(order);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  int info = 0;
+  for (auto _ : state) {
+    M = W;
+    dsytrf_("L", &order, M.data(), &order, pivots.data(), work.data(), &lwork, &info, 1);
+    dsytri2_("L", &order, M.data(), &order, pivots.data(), work.data(), &lwork, &info, 1);
+    benchmark::DoNotOptimize(M.data());
+  }
+  require_success(state, info);
+}
+
+void BM_BoundedBunchKaufmanInverse(benchmark::State& state) {
+  const int order = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd W = symmetric_indefinite(order);
+  Eigen::MatrixXd M(order, order);
+  std::vector<int> pivots(static_cast<std::size_t>(order));
+  std::vector<double> subdiagonal(static_cast<std::size_t>(order));
+  const int lwork = workspace_size(order);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  int info = 0;
+  for (auto _ : state) {
+    M = W;
+    dsytrf_rk_("L", &order, M.data(), &order, subdiagonal.data(), pivots.data(), work.data(),
+               &lwork, &info, 1);
+    dsytri_3_("L", &order, M.data(), &order, subdiagonal.data(), pivots.data(), work.data(),
+              &lwork, &info, 1);
+    benchmark::DoNotOptimize(M.data());
+  }
+  require_success(state, info);
+}
+
+void BM_Product(benchmark::State& state) {
+  const int order = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd X = symmetric_indefinite(order);
+  const Eigen::MatrixXd Y = symmetric_indefinite(order);
+  Eigen::MatrixXd Z(order, order);
+  for (auto _ : state) {
+    Z.noalias() = X * Y;
+    benchmark::DoNotOptimize(Z.data());
+  }
+}
+
+// Orders 2n of the Hamiltonians at 20, 50, 100, 200 elements.
+void orders(benchmark::internal::Benchmark* benchmark) {
+  for (const int order : {152, 392, 792, 1592}) benchmark->Arg(order);
+  benchmark->ArgName("order");
+  benchmark->Unit(benchmark::kMillisecond);
+  benchmark->MeasureProcessCPUTime();
+  benchmark->UseRealTime();
+}
+
+BENCHMARK(BM_LuInverse)->Apply(orders);
+BENCHMARK(BM_BunchKaufmanFactor)->Apply(orders);
+BENCHMARK(BM_BunchKaufmanInverse)->Apply(orders);
+BENCHMARK(BM_BoundedBunchKaufmanInverse)->Apply(orders);
+BENCHMARK(BM_Product)->Apply(orders);
+
+}  // namespace
+
+BENCHMARK_MAIN();
