@@ -24,8 +24,7 @@ void dsytri2_(const char* uplo, const int* n, double* a, const int* lda, const i
 void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
                 double* work, const int* lwork, int* info, std::size_t uplo_length);
 void dsytri_3_(const char* uplo, const int* n, double* a, const int* lda, const double* e,
-               const int* ipiv, double* work, const int* lwork, int* info,
-               std::size_t uplo_length);
+               const int* ipiv, double* work, const int* lwork, int* info, std::size_t uplo_length);
 }
 
 namespace {
@@ -38,81 +37,63 @@ Eigen::MatrixXd symmetric_indefinite(int order) {
   return W;
 }
 
-// Generous workspace for every routine below (their optimal sizes are a few columns).
-int workspace_size(int order) { return 64 * order + 4096; }
+// Pivots and generous workspace for every routine below (their optimal sizes are a few
+// columns).
+struct Workspace {
+  explicit Workspace(int order)
+      : pivots(static_cast<std::size_t>(order)),
+        subdiagonal(static_cast<std::size_t>(order)),
+        lwork(64 * order + 4096),
+        work(static_cast<std::size_t>(lwork)) {}
+  std::vector<int> pivots;
+  std::vector<double> subdiagonal;
+  int lwork;
+  std::vector<double> work;
+};
 
-void require_success(benchmark::State& state, int info) {
+// Times `kernel` overwriting a copy of W (the copy is part of every row's time).
+template <class Kernel>
+void time_in_place(benchmark::State& state, const Kernel& kernel) {
+  const int order = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd W = symmetric_indefinite(order);
+  Eigen::MatrixXd M(order, order);
+  Workspace workspace(order);
+  int info = 0;
+  for (auto _ : state) {
+    M = W;
+    kernel(order, M.data(), workspace, info);
+    benchmark::DoNotOptimize(M.data());
+  }
   if (info != 0) state.SkipWithError("LAPACK returned INFO != 0");
 }
 
 void BM_LuInverse(benchmark::State& state) {
-  const int order = static_cast<int>(state.range(0));
-  const Eigen::MatrixXd W = symmetric_indefinite(order);
-  Eigen::MatrixXd M(order, order);
-  std::vector<int> pivots(static_cast<std::size_t>(order));
-  const int lwork = workspace_size(order);
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  int info = 0;
-  for (auto _ : state) {
-    M = W;
-    dgetrf_(&order, &order, M.data(), &order, pivots.data(), &info);
-    dgetri_(&order, M.data(), &order, pivots.data(), work.data(), &lwork, &info);
-    benchmark::DoNotOptimize(M.data());
-  }
-  require_success(state, info);
+  time_in_place(state, [](const int& n, double* a, Workspace& w, int& info) {
+    dgetrf_(&n, &n, a, &n, w.pivots.data(), &info);
+    dgetri_(&n, a, &n, w.pivots.data(), w.work.data(), &w.lwork, &info);
+  });
 }
 
 void BM_BunchKaufmanFactor(benchmark::State& state) {
-  const int order = static_cast<int>(state.range(0));
-  const Eigen::MatrixXd W = symmetric_indefinite(order);
-  Eigen::MatrixXd M(order, order);
-  std::vector<int> pivots(static_cast<std::size_t>(order));
-  const int lwork = workspace_size(order);
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  int info = 0;
-  for (auto _ : state) {
-    M = W;
-    dsytrf_("L", &order, M.data(), &order, pivots.data(), work.data(), &lwork, &info, 1);
-    benchmark::DoNotOptimize(M.data());
-  }
-  require_success(state, info);
+  time_in_place(state, [](const int& n, double* a, Workspace& w, int& info) {
+    dsytrf_("L", &n, a, &n, w.pivots.data(), w.work.data(), &w.lwork, &info, 1);
+  });
 }
 
 void BM_BunchKaufmanInverse(benchmark::State& state) {
-  const int order = static_cast<int>(state.range(0));
-  const Eigen::MatrixXd W = symmetric_indefinite(order);
-  Eigen::MatrixXd M(order, order);
-  std::vector<int> pivots(static_cast<std::size_t>(order));
-  const int lwork = workspace_size(order);
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  int info = 0;
-  for (auto _ : state) {
-    M = W;
-    dsytrf_("L", &order, M.data(), &order, pivots.data(), work.data(), &lwork, &info, 1);
-    dsytri2_("L", &order, M.data(), &order, pivots.data(), work.data(), &lwork, &info, 1);
-    benchmark::DoNotOptimize(M.data());
-  }
-  require_success(state, info);
+  time_in_place(state, [](const int& n, double* a, Workspace& w, int& info) {
+    dsytrf_("L", &n, a, &n, w.pivots.data(), w.work.data(), &w.lwork, &info, 1);
+    dsytri2_("L", &n, a, &n, w.pivots.data(), w.work.data(), &w.lwork, &info, 1);
+  });
 }
 
 void BM_BoundedBunchKaufmanInverse(benchmark::State& state) {
-  const int order = static_cast<int>(state.range(0));
-  const Eigen::MatrixXd W = symmetric_indefinite(order);
-  Eigen::MatrixXd M(order, order);
-  std::vector<int> pivots(static_cast<std::size_t>(order));
-  std::vector<double> subdiagonal(static_cast<std::size_t>(order));
-  const int lwork = workspace_size(order);
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  int info = 0;
-  for (auto _ : state) {
-    M = W;
-    dsytrf_rk_("L", &order, M.data(), &order, subdiagonal.data(), pivots.data(), work.data(),
-               &lwork, &info, 1);
-    dsytri_3_("L", &order, M.data(), &order, subdiagonal.data(), pivots.data(), work.data(),
-              &lwork, &info, 1);
-    benchmark::DoNotOptimize(M.data());
-  }
-  require_success(state, info);
+  time_in_place(state, [](const int& n, double* a, Workspace& w, int& info) {
+    dsytrf_rk_("L", &n, a, &n, w.subdiagonal.data(), w.pivots.data(), w.work.data(), &w.lwork,
+               &info, 1);
+    dsytri_3_("L", &n, a, &n, w.subdiagonal.data(), w.pivots.data(), w.work.data(), &w.lwork, &info,
+              1);
+  });
 }
 
 void BM_Product(benchmark::State& state) {

@@ -13,7 +13,7 @@ namespace beamlqr::control::detail {
 /// pivot) or the inverse is not finite. Same contract as LuSymmetricInverse<double>, about
 /// three times faster at the orders of the beam Hamiltonians (benchmarks/eigen_blas). LU
 /// rather than a symmetric indefinite inverse, although the iterate is symmetric and that
-/// would halve the flops: LAPACK's dsytrf + dsytri2 (or dsytrf_rk + dsytri_3) take 1.7-2.4x
+/// would halve the flops: LAPACK's dsytrf + dsytri2 (or dsytrf_rk + dsytri_3) take 1.6-2.4x
 /// the time of dgetrf + dgetri at orders 392 to 1592 (bench_symmetric_inverse, one core).
 struct LapackInverse {
   bool operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const;
