@@ -321,6 +321,10 @@ TEST_CASE("Schur method: a defective stable eigenvalue takes the reordered Schur
   CAPTURE(result.report());
   CHECK(result.reordered_schur_form);
   CHECK(relative_difference(result.P, P_exact) <= kClosedFormTolerance);
+  // The reordered form is not normal: no Bauer-Fike bound, the poles come from the closed
+  // loop's Schur form (A itself here, B = 0: -1 twice).
+  CHECK(std::isnan(result.pole_error_bound));
+  CHECK(result.closed_loop_poles.real().maxCoeff() < 0.0);
   // A well-separated spectrum keeps the eigenvector basis.
   const CareResult scalar_case = solve_care(scalar(1.0), scalar(1.0), scalar(1.0), scalar(1.0),
                                             with_method(CareMethod::Schur));
