@@ -274,6 +274,10 @@ class LyapunovSolverT {
 using LyapunovSolver = LyapunovSolverT<double>;
 
 /// LyapunovSolver for A with the real Schur form from LAPACK (dgees), faster than Eigen's.
+/// A is taken as given, unbalanced: on stiff models (entries from 1 to omega_max^2) balance
+/// it first by a diagonal similarity, as solve_lyapunov and static_gain_cost do, or the
+/// singularity test, relative to max |T|, can reject a lambda_i + lambda_j that is small
+/// only against the largest eigenvalues.
 /// @throws std::invalid_argument if A is not square, empty or not finite;
 ///         beamlqr::NumericalError if the Schur iteration does not converge.
 [[nodiscard]] LyapunovSolver make_lyapunov_solver(const Eigen::Ref<const Eigen::MatrixXd>& A);
