@@ -1,9 +1,10 @@
 // Cost and accuracy of the CARE solvers on the finite element beam as the element count
 // grows: solve_care with each method, SLICOT's SB02OD (generalized Schur on the extended
 // pencil) and SB02MD (Schur on the Hamiltonian, SCAL = 'G') on the same matrices in the same
-// run, one dense (2n) x (2n) product as the floor of a dense O(n^3) method, and the real
-// Schur form of the balanced Hamiltonian alone (LAPACK dgees), the Schur method's own floor
-// (a white-box row: it uses the library's private balancing and dgees wrapper).
+// run, one dense (2n) x (2n) product as the floor of a dense O(n^3) method, the real Schur
+// form of the balanced Hamiltonian alone (LAPACK dgees), the Schur method's own floor, and
+// SLICOT's structure-preserving MB03XD + MB03ZD on the same balanced Hamiltonian (white-box
+// rows: they use the library's private balancing and dgees wrapper).
 //
 //   bench_care [--large] [--benchmark_out=care.json --benchmark_out_format=json]
 //   bench_care [--large] --export-problems=DIR
@@ -52,6 +53,24 @@ void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* s
              const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
              const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
              std::size_t, std::size_t);
+// MB03XD + MB03ZD (SLICOT's versions of HAPACK's DHAESU, DHASUB): the structure-preserving
+// symplectic URV / periodic Schur method for the stable invariant subspace (Benner,
+// Mehrmann & Xu 1997, 1998).
+void mb03xd_(const char* balanc, const char* job, const char* jobu, const char* jobv, const int* n,
+             double* a, const int* lda, double* qg, const int* ldqg, double* t, const int* ldt,
+             double* u1, const int* ldu1, double* u2, const int* ldu2, double* v1, const int* ldv1,
+             double* v2, const int* ldv2, double* wr, double* wi, int* ilo, double* scale,
+             double* dwork, const int* ldwork, int* info, std::size_t balanc_length,
+             std::size_t job_length, std::size_t jobu_length, std::size_t jobv_length);
+void mb03zd_(const char* which, const char* meth, const char* stab, const char* balanc,
+             const char* ortbal, const int* select, const int* n, const int* mm, const int* ilo,
+             const double* scale, double* s, const int* lds, double* t, const int* ldt, double* g,
+             const int* ldg, double* u1, const int* ldu1, double* u2, const int* ldu2, double* v1,
+             const int* ldv1, double* v2, const int* ldv2, int* m, double* wr, double* wi,
+             double* us, const int* ldus, double* uu, const int* lduu, int* lwork, int* iwork,
+             double* dwork, const int* ldwork, int* info, std::size_t which_length,
+             std::size_t meth_length, std::size_t stab_length, std::size_t balanc_length,
+             std::size_t ortbal_length);
 }
 #endif
 
@@ -104,18 +123,32 @@ void run_solve_care(benchmark::State& state, beamlqr::control::CareMethod method
   state.counters["forward_error"] = result.forward_error_estimate;
 }
 
-// The Schur method's floor: the unordered real Schur form, with vectors, of the Hamiltonian
-// solve_care factors (balanced as it balances it).
+// The Hamiltonian blocks H = [A, -G; -Q, -A^T] solve_care factors, balanced as it balances
+// them: x = D x~, so that P = D^-1 P~ D^-1 (d holds the diagonal of D).
+struct BalancedHamiltonian {
+  Eigen::MatrixXd A, G, Q;
+  Eigen::VectorXd d;
+};
+
+BalancedHamiltonian balanced_hamiltonian(const LqrProblem& problem) {
+  const Eigen::MatrixXd Bt = problem.R.llt().matrixL().solve(problem.B.transpose());
+  BalancedHamiltonian blocks;
+  blocks.d = beamlqr::control::detail::balance_hamiltonian(problem.A, Bt, problem.Q);
+  blocks.A = blocks.d.cwiseInverse().asDiagonal() * problem.A * blocks.d.asDiagonal();
+  const Eigen::MatrixXd Bt_balanced = Bt * blocks.d.cwiseInverse().asDiagonal();
+  blocks.G = Bt_balanced.transpose() * Bt_balanced;
+  blocks.Q = blocks.d.asDiagonal() * problem.Q * blocks.d.asDiagonal();
+  return blocks;
+}
+
+// The Schur method's floor: the unordered real Schur form, with vectors, of the balanced
+// Hamiltonian.
 void BM_HamiltonianSchurForm(benchmark::State& state) {
   const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
-  const Eigen::MatrixXd Bt = problem.R.llt().matrixL().solve(problem.B.transpose());
-  const Eigen::VectorXd d = beamlqr::control::detail::balance_hamiltonian(problem.A, Bt, problem.Q);
-  const Eigen::MatrixXd A = d.cwiseInverse().asDiagonal() * problem.A * d.asDiagonal();
-  const Eigen::MatrixXd Bt_balanced = Bt * d.cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd Q = d.asDiagonal() * problem.Q * d.asDiagonal();
-  const Eigen::Index n = A.rows();
+  const BalancedHamiltonian blocks = balanced_hamiltonian(problem);
+  const Eigen::Index n = blocks.A.rows();
   Eigen::MatrixXd H(2 * n, 2 * n);
-  H << A, -Bt_balanced.transpose() * Bt_balanced, -Q, -A.transpose();
+  H << blocks.A, -blocks.G, -blocks.Q, -blocks.A.transpose();
   for (auto _ : state) {
     const beamlqr::control::detail::RealSchurForm form = beamlqr::control::detail::real_schur(H);
     benchmark::DoNotOptimize(form.schur_form.data());
@@ -198,6 +231,52 @@ void BM_SlicotSB02MD(benchmark::State& state) {
                0.0);
   state.counters["info"] = info;
 }
+
+// The structure-preserving alternative to the Hamiltonian's Schur form: MB03XD (symplectic
+// URV and periodic Schur decompositions) and MB03ZD (the stable invariant subspace [X1; X2]
+// from them) on the balanced Hamiltonian, then P = X2 X1^-1, unrefined.
+void BM_SlicotMB03XD(benchmark::State& state) {
+  const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
+  const BalancedHamiltonian blocks = balanced_hamiltonian(problem);
+  const int n = static_cast<int>(blocks.A.rows()), l2n = 2 * n, one = 1;
+  // MB03XD's H = [A, G; Q, -A^T]: columns 1..n of QG hold the lower triangle of Q, columns
+  // 2..n+1 the upper triangle of G, here -Q and -G.
+  Eigen::MatrixXd QG_input = Eigen::MatrixXd::Zero(n, n + 1);
+  QG_input.leftCols(n).triangularView<Eigen::Lower>() = -blocks.Q;
+  QG_input.rightCols(n).triangularView<Eigen::Upper>() = -blocks.G;
+  Eigen::MatrixXd A(n, n), QG(n, n + 1), T(n, n), U1(n, n), U2(n, n), V1(n, n), V2(n, n);
+  Eigen::MatrixXd US(l2n, n), unused(1, 1), X(n, n);
+  std::vector<double> wr(n), wi(n), scale(n);
+  std::vector<int> select(n, 1), iwork(l2n), lwork(l2n);
+  const int ldwork = 8 * n * n + 64 * n;
+  std::vector<double> dwork(ldwork);
+  int ilo = 1, m = 0, info = 0;
+  for (auto _ : state) {
+    A = blocks.A;
+    QG = QG_input;
+    mb03xd_("N", "G", "U", "V", &n, A.data(), &n, QG.data(), &n, T.data(), &n, U1.data(), &n,
+            U2.data(), &n, V1.data(), &n, V2.data(), &n, wr.data(), wi.data(), &ilo, scale.data(),
+            dwork.data(), &ldwork, &info, 1, 1, 1, 1);
+    if (info != 0) break;
+    mb03zd_("A", "S", "S", "N", "B", select.data(), &n, &n, &ilo, scale.data(), A.data(), &n,
+            T.data(), &n, unused.data(), &one, U1.data(), &n, U2.data(), &n, V1.data(), &n,
+            V2.data(), &n, &m, wr.data(), wi.data(), US.data(), &l2n, unused.data(), &one,
+            lwork.data(), iwork.data(), dwork.data(), &ldwork, &info, 1, 1, 1, 1, 1);
+    if (info != 0) break;
+    // P~ = X2 X1^-1: X1^T P~ = X2^T (P~ symmetric).
+    X = US.topRows(n).transpose().partialPivLu().solve(US.bottomRows(n).transpose());
+    benchmark::DoNotOptimize(X.data());
+  }
+  const Eigen::MatrixXd P_balanced = (X + X.transpose()) / 2.0;
+  const Eigen::MatrixXd P =
+      blocks.d.cwiseInverse().asDiagonal() * P_balanced * blocks.d.cwiseInverse().asDiagonal();
+  set_counters(state, problem,
+               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
+                                                                    problem.R, P)
+                         : -1.0,
+               0.0);
+  state.counters["info"] = info;
+}
 #endif
 
 bool g_large = false;
@@ -269,6 +348,7 @@ void register_benchmarks() {
 #ifdef BEAMLQR_HAVE_SLICOT
   benchmark::RegisterBenchmark("SlicotSB02OD", BM_SlicotSB02OD)->Apply(element_counts);
   benchmark::RegisterBenchmark("SlicotSB02MD", BM_SlicotSB02MD)->Apply(element_counts);
+  benchmark::RegisterBenchmark("SlicotMB03XD", BM_SlicotMB03XD)->Apply(element_counts);
 #endif
   benchmark::RegisterBenchmark("HamiltonianSchurForm", BM_HamiltonianSchurForm)
       ->Apply(element_counts);

@@ -27,6 +27,7 @@ LABELS = {
     "SlicotSB02OD": "SLICOT SB02OD",
     "SciPyCare": "SciPy solve_continuous_are",
     "SlicotSB02MD": "SLICOT SB02MD (SCAL='G')",
+    "SlicotMB03XD": "SLICOT MB03XD+MB03ZD (symplectic URV), unrefined",
     "HamiltonianSchurForm": "Schur form of the Hamiltonian alone (dgees)",
     "DenseProduct": "one (2n)x(2n) product (floor)",
 }
@@ -39,6 +40,7 @@ STYLES = {
     "SlicotSB02OD": ("tab:red", "^", "-"),
     "SciPyCare": ("tab:brown", "P", "-"),
     "SlicotSB02MD": ("tab:purple", "v", "-"),
+    "SlicotMB03XD": ("tab:olive", "<", "-"),
     "HamiltonianSchurForm": ("black", "+", "--"),
     "DenseProduct": ("tab:gray", "x", "--"),
 }
