@@ -245,7 +245,8 @@ void BM_SlicotMB03XD(benchmark::State& state) {
   QG_input.leftCols(n).triangularView<Eigen::Lower>() = -blocks.Q;
   QG_input.rightCols(n).triangularView<Eigen::Upper>() = -blocks.G;
   Eigen::MatrixXd A(n, n), QG(n, n + 1), T(n, n), U1(n, n), U2(n, n), V1(n, n), V2(n, n);
-  Eigen::MatrixXd US(l2n, n), unused(1, 1), X(n, n);
+  Eigen::MatrixXd US(l2n, n), unused(1, 1);
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n, n);
   std::vector<double> wr(n), wi(n), scale(n);
   std::vector<int> select(n, 1), iwork(l2n), lwork(l2n);
   const int ldwork = 8 * n * n + 64 * n;
@@ -257,12 +258,13 @@ void BM_SlicotMB03XD(benchmark::State& state) {
     mb03xd_("N", "G", "U", "V", &n, A.data(), &n, QG.data(), &n, T.data(), &n, U1.data(), &n,
             U2.data(), &n, V1.data(), &n, V2.data(), &n, wr.data(), wi.data(), &ilo, scale.data(),
             dwork.data(), &ldwork, &info, 1, 1, 1, 1);
-    if (info != 0) break;
+    // A failure is recorded in the counters, as SB02OD's is (the loop must run to its end).
+    if (info != 0) continue;
     mb03zd_("A", "S", "S", "N", "B", select.data(), &n, &n, &ilo, scale.data(), A.data(), &n,
             T.data(), &n, unused.data(), &one, U1.data(), &n, U2.data(), &n, V1.data(), &n,
             V2.data(), &n, &m, wr.data(), wi.data(), US.data(), &l2n, unused.data(), &one,
             lwork.data(), iwork.data(), dwork.data(), &ldwork, &info, 1, 1, 1, 1, 1);
-    if (info != 0) break;
+    if (info != 0) continue;
     // P~ = X2 X1^-1: X1^T P~ = X2^T (P~ symmetric).
     X = US.topRows(n).transpose().partialPivLu().solve(US.bottomRows(n).transpose());
     benchmark::DoNotOptimize(X.data());
