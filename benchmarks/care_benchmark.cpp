@@ -171,6 +171,18 @@ void BM_DenseProduct(benchmark::State& state) {
 }
 
 #ifdef BEAMLQR_HAVE_SLICOT
+// Counters of a reference solver's run: its INFO, and the relative residual of its P (as
+// CareResult defines it) or -1 when it failed.
+void set_reference_counters(benchmark::State& state, const LqrProblem& problem,
+                            const Eigen::MatrixXd& P, int info) {
+  set_counters(state, problem,
+               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
+                                                                    problem.R, P)
+                         : -1.0,
+               0.0);
+  state.counters["info"] = info;
+}
+
 void BM_SlicotSB02OD(benchmark::State& state) {
   const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
   const int n = static_cast<int>(problem.A.rows()), m = static_cast<int>(problem.B.cols());
@@ -192,12 +204,7 @@ void BM_SlicotSB02OD(benchmark::State& state) {
     benchmark::DoNotOptimize(X.data());
   }
   const Eigen::MatrixXd P = (X + X.transpose()) / 2.0;
-  set_counters(state, problem,
-               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
-                                                                    problem.R, P)
-                         : -1.0,
-               0.0);
-  state.counters["info"] = info;
+  set_reference_counters(state, problem, P, info);
 }
 
 void BM_SlicotSB02MD(benchmark::State& state) {
@@ -224,12 +231,7 @@ void BM_SlicotSB02MD(benchmark::State& state) {
   }
   // SB02MD returns the upper triangle (UPLO = 'U') symmetrized in X.
   const Eigen::MatrixXd P = X.selfadjointView<Eigen::Upper>();
-  set_counters(state, problem,
-               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
-                                                                    problem.R, P)
-                         : -1.0,
-               0.0);
-  state.counters["info"] = info;
+  set_reference_counters(state, problem, P, info);
 }
 
 // The structure-preserving alternative to the Hamiltonian's Schur form: MB03XD (symplectic
@@ -272,12 +274,7 @@ void BM_SlicotMB03XD(benchmark::State& state) {
   const Eigen::MatrixXd P_balanced = (X + X.transpose()) / 2.0;
   const Eigen::MatrixXd P =
       blocks.d.cwiseInverse().asDiagonal() * P_balanced * blocks.d.cwiseInverse().asDiagonal();
-  set_counters(state, problem,
-               info == 0 ? beamlqr::control::care_relative_residual(problem.A, problem.B, problem.Q,
-                                                                    problem.R, P)
-                         : -1.0,
-               0.0);
-  state.counters["info"] = info;
+  set_reference_counters(state, problem, P, info);
 }
 #endif
 
