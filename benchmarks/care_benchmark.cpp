@@ -35,6 +35,7 @@
 #include "beamlqr/studies/lqr_scenario.hpp"
 #include "hamiltonian_balancing.hpp"  // private (lib/src/control): the white-box floor row
 #include "real_schur.hpp"
+#include "run_benchmarks.hpp"
 
 #ifdef BEAMLQR_HAVE_SLICOT
 extern "C" {
@@ -377,10 +378,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  int count = static_cast<int>(arguments.size());
   register_benchmarks();
-  benchmark::Initialize(&count, arguments.data());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return beamlqr::benchmarks::run_benchmarks("bench_care", static_cast<int>(arguments.size()),
+                                             arguments.data());
 }

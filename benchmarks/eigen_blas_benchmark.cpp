@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "run_benchmarks.hpp"
+
 namespace {
 
 void BM_Inverse(benchmark::State& state) {
@@ -49,4 +51,4 @@ BENCHMARK(BM_Product)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return beamlqr::benchmarks::run_benchmarks(argv[0], argc, argv); }

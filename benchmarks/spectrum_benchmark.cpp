@@ -4,6 +4,7 @@
 
 #include "beamlqr/analytic/modes.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "run_benchmarks.hpp"
 
 namespace {
 
@@ -25,4 +26,6 @@ BENCHMARK(BM_ModeDerivatives)->RangeMultiplier(100)->Range(1, 1'000'000);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return beamlqr::benchmarks::run_benchmarks("bench_spectrum", argc, argv);
+}

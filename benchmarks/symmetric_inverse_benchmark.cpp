@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "run_benchmarks.hpp"
+
 extern "C" {
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
 void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
@@ -124,4 +126,6 @@ BENCHMARK(BM_Product)->Apply(orders);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return beamlqr::benchmarks::run_benchmarks("bench_symmetric_inverse", argc, argv);
+}
