@@ -1,36 +1,31 @@
 // Spectra of the cantilever (cos k cosh k = -1) and of the pinned-pinned beam (k = n pi).
 //
-// Reference values: k_1..k_20 of the cantilever recomputed here in 50-digit arithmetic
-// (Boost.Multiprecision cpp_bin_float_50) from the textbook form cos k cosh k + 1, where 50
-// digits leave >= 23 after the e^k cancellation; k_1 = 1.8751040687119611664 is also the
-// standard tabulated value (e.g. Blevins 1979, Formulas for Natural Frequency, table 8-1).
+// Reference values: k_1..k_20 of the cantilever recomputed here in 50-digit arithmetic from
+// the textbook form cos k cosh k + 1 (reference_roots.hpp); k_1 = 1.8751040687119611664 is
+// also the standard tabulated value (e.g. Blevins 1979, Formulas for Natural Frequency,
+// table 8-1).
 #include "beamlqr/analytic/beam_spectra.hpp"
 
 #include <boost/math/constants/constants.hpp>
-#include <boost/math/tools/toms748_solve.hpp>
-#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "analytic/reference_roots.hpp"
+
 namespace {
 using beamlqr::analytic::clamped_free_root;
 using beamlqr::analytic::pinned_pinned_root;
-using Quad50 = boost::multiprecision::cpp_bin_float_50;
+using beamlqr::test::Quad50;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Half an ulp for a correctly rounded root, plus the rounding of (n - 1/2) pi and the sum.
 constexpr double kRootRelTol = 2 * kEps;
 
-Quad50 reference_cantilever_root(int n) {
-  const Quad50 pi = boost::math::constants::pi<Quad50>();
-  const Quad50 centre = (n - Quad50(0.5)) * pi;
-  const auto f = [](const Quad50& k) { return cos(k) * cosh(k) + 1; };
-  std::uintmax_t iterations = 200;
-  const auto bracket = boost::math::tools::toms748_solve(
-      f, centre - pi / 4, centre + pi / 4, boost::math::tools::eps_tolerance<Quad50>(), iterations);
-  return (bracket.first + bracket.second) / 2;
+// The cantilever's k_n lies within pi/4 of (n - 1/2) pi.
+double reference_cantilever_root(int n) {
+  return static_cast<double>(beamlqr::test::reference_beam_root(-1, n - Quad50(0.5)));
 }
 }  // namespace
 
@@ -38,7 +33,7 @@ TEST_CASE("cantilever roots match the tabulated and 50-digit values", "[analytic
   CHECK(clamped_free_root(1) == Approx(1.8751040687119611664).epsilon(kRootRelTol));
   for (int n = 1; n <= 20; ++n) {
     CAPTURE(n);
-    const double reference = static_cast<double>(reference_cantilever_root(n));
+    const double reference = reference_cantilever_root(n);
     CHECK(clamped_free_root(n) == Approx(reference).epsilon(kRootRelTol));
   }
 }

@@ -3,36 +3,32 @@
 // Reference values: k_1..k_5, k_100 and k_1000 as restated in the project's foundation
 // issue (20 significant digits, the standard tabulated values); k_1..k_20 are also
 // recomputed here in 50-digit arithmetic (Boost.Multiprecision cpp_bin_float_50) from the
-// textbook form cos k cosh k - 1, where 50 digits leave >= 23 after the e^k cancellation.
+// textbook form cos k cosh k - 1, where 50 digits leave > 22 after the e^k cancellation
+// (reference_roots.hpp).
+#include "beamlqr/analytic/spectrum.hpp"
+
 #include <boost/math/constants/constants.hpp>
-#include <boost/math/tools/toms748_solve.hpp>
-#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "beamlqr/analytic/spectrum.hpp"
+#include "analytic/reference_roots.hpp"
 
 namespace {
 using beamlqr::analytic::clamped_clamped_root;
 using beamlqr::analytic::clamped_clamped_roots;
 using beamlqr::analytic::clamped_clamped_sigma;
-using Quad50 = boost::multiprecision::cpp_bin_float_50;
+using beamlqr::test::Quad50;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // A correctly rounded root is within half an ulp of the true one; allow 2 ulp for the
 // rounding of the asymptote (n + 1/2) pi and of the final sum.
 constexpr double kRootRelTol = 2 * kEps;
 
-Quad50 reference_root(int n) {
-  const Quad50 pi = boost::math::constants::pi<Quad50>();
-  const Quad50 centre = (n + Quad50(0.5)) * pi;
-  const auto f = [](const Quad50& k) { return cos(k) * cosh(k) - 1; };
-  std::uintmax_t iterations = 200;
-  const auto bracket = boost::math::tools::toms748_solve(
-      f, centre - pi / 4, centre + pi / 4, boost::math::tools::eps_tolerance<Quad50>(), iterations);
-  return (bracket.first + bracket.second) / 2;
+// k_n lies within pi/4 of (n + 1/2) pi.
+double reference_root(int n) {
+  return static_cast<double>(beamlqr::test::reference_beam_root(1, n + Quad50(0.5)));
 }
 }  // namespace
 
@@ -50,7 +46,7 @@ TEST_CASE("roots match the published reference values", "[analytic][spectrum]") 
 TEST_CASE("roots match a 50-digit recomputation for n = 1..20", "[analytic][spectrum]") {
   for (int n = 1; n <= 20; ++n) {
     CAPTURE(n);
-    const double reference = static_cast<double>(reference_root(n));
+    const double reference = reference_root(n);
     CHECK(clamped_clamped_root(n) == Approx(reference).epsilon(kRootRelTol));
   }
 }

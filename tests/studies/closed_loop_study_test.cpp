@@ -11,6 +11,7 @@
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/sim/response_metrics.hpp"
 #include "beamlqr/studies/beam_study.hpp"
+#include "studies/small_beam_study.hpp"
 
 namespace {
 
@@ -18,29 +19,13 @@ using beamlqr::fem::ModeNormalization;
 using beamlqr::studies::BeamStudy;
 using beamlqr::studies::BeamStudyOptions;
 using beamlqr::studies::LqrScenario;
+using beamlqr::test::cost_tolerance;
+using beamlqr::test::lqr_of;
+using beamlqr::test::small_study;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
-
-BeamStudy small_study(LqrScenario scenario, int elements,
-                      ModeNormalization normalization = ModeNormalization::MassNormalized) {
-  BeamStudyOptions options;
-  options.scenario = scenario;
-  options.parameters.elements = elements;
-  options.normalization = normalization;
-  return beamlqr::studies::make_beam_study(options);
-}
-
-beamlqr::control::CareResult lqr_of(const BeamStudy& study) {
-  return beamlqr::control::lqr(study.problem.A, study.problem.B, study.problem.Q, study.problem.R);
-}
-
-// The Lyapunov-vs-Riccati tolerance of tests/control/lqr_test.cpp: CARE forward error plus
-// the Lyapunov solve's own rounding.
-double cost_tolerance(const beamlqr::control::CareResult& lqr, Eigen::Index states) {
-  return 10 * lqr.forward_error_estimate + 64 * static_cast<double>(states) * kEpsilon;
-}
 
 }  // namespace
 
@@ -92,8 +77,7 @@ TEST_CASE("LQR performance: J by Lyapunov equals x0^T P x0", "[studies][performa
   const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
   const BeamStudy study = small_study(scenario, 6);
   const auto& problem = study.problem;
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(problem.A, problem.B, problem.Q, problem.R);
+  const beamlqr::control::CareResult lqr = lqr_of(study);
   const beamlqr::studies::ControllerPerformance performance =
       beamlqr::studies::controller_performance(problem, lqr.gain);
   const double J_lqr = problem.x0.dot(lqr.P * problem.x0);
@@ -214,8 +198,7 @@ TEST_CASE("band trade-off: full width recovers J_LQR, k = 0 is reported", "[stud
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
   const BeamStudy study = small_study(LqrScenario::Distributed, 6, normalization);
   const auto& problem = study.problem;
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(problem.A, problem.B, problem.Q, problem.R);
+  const beamlqr::control::CareResult lqr = lqr_of(study);
   const double J_lqr = problem.x0.dot(lqr.P * problem.x0);
   const std::vector<beamlqr::studies::BandedGainResult> results =
       beamlqr::studies::band_tradeoff(study, lqr.gain, J_lqr, {0, 1, 6});

@@ -5,29 +5,26 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <limits>
+#include <utility>
+#include <vector>
 
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/studies/beam_study.hpp"
 #include "beamlqr/studies/closed_loop_study.hpp"
 #include "beamlqr/studies/nodal_gains.hpp"
+#include "studies/small_beam_study.hpp"
 
 namespace {
 
 using beamlqr::studies::BeamStudy;
-using beamlqr::studies::BeamStudyOptions;
 using beamlqr::studies::LqrScenario;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
-
+// Six elements, point actuators at the given fractions of the length.
 BeamStudy point_study(std::vector<double> fractions) {
-  BeamStudyOptions options;
-  options.scenario = LqrScenario::Point;
-  options.parameters.elements = 6;
-  options.actuator_fractions = std::move(fractions);
-  return beamlqr::studies::make_beam_study(options);
+  return beamlqr::test::small_study(
+      LqrScenario::Point, 6, beamlqr::fem::ModeNormalization::MassNormalized, std::move(fractions));
 }
 
 }  // namespace
@@ -60,8 +57,7 @@ TEST_CASE("collocated controller inherited from the point LQR: stable, J >= J_LQ
           "[studies][collocated]") {
   const BeamStudy study = point_study({1.0 / 3.0, 1.0 / 2.0, 2.0 / 3.0});
   const auto& problem = study.problem;
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(problem.A, problem.B, problem.Q, problem.R);
+  const beamlqr::control::CareResult lqr = beamlqr::test::lqr_of(study);
   const beamlqr::studies::NodalGains nodal =
       beamlqr::studies::nodal_gains(lqr.gain, study.modal, study.model.mass());
   const VectorXd gains =
@@ -81,8 +77,7 @@ TEST_CASE("collocated controller inherited from the point LQR: stable, J >= J_LQ
   const double J_lqr = problem.x0.dot(lqr.P * problem.x0);
   // LQR is optimal: a ratio below 1 beyond the two costs' rounding (the Lyapunov
   // tolerance of lqr_test.cpp, ~1e-13 here) would be a bug.
-  const double rounding =
-      10 * lqr.forward_error_estimate + 64 * static_cast<double>(problem.A.rows()) * kEpsilon;
+  const double rounding = beamlqr::test::cost_tolerance(lqr, problem.A.rows());
   CAPTURE(collocated.J, J_lqr);
   CHECK(collocated.J / J_lqr >= 1.0 - rounding);
   // The best single scale is no worse than the inherited scale 1 and no better than LQR.

@@ -8,32 +8,25 @@
 
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/studies/beam_study.hpp"
+#include "studies/small_beam_study.hpp"
 
 namespace {
 
 using beamlqr::fem::ModeNormalization;
 using beamlqr::studies::BeamStudy;
-using beamlqr::studies::BeamStudyOptions;
 using beamlqr::studies::LqrScenario;
+using beamlqr::test::small_study;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
-
-BeamStudy small_study(LqrScenario scenario, ModeNormalization normalization) {
-  BeamStudyOptions options;
-  options.scenario = scenario;
-  options.parameters.elements = 6;
-  options.normalization = normalization;
-  return beamlqr::studies::make_beam_study(options);
-}
 
 }  // namespace
 
 TEST_CASE("Phi^-1 = M_m^-1 Phi^T M is a left inverse of the shapes", "[studies][eq44]") {
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
-  const BeamStudy study = small_study(LqrScenario::Distributed, normalization);
+  const BeamStudy study = small_study(LqrScenario::Distributed, 6, normalization);
   const MatrixXd inverse = beamlqr::studies::modal_coordinate_map(study.modal, study.model.mass());
   const MatrixXd& shapes = study.modal.shapes;
   const auto n = static_cast<double>(shapes.rows());
@@ -57,10 +50,9 @@ TEST_CASE("eq. 44 round trip: nodal gains times Phi give the modal gains", "[stu
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
   const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
-  const BeamStudy study = small_study(scenario, normalization);
+  const BeamStudy study = small_study(scenario, 6, normalization);
   const auto& problem = study.problem;
-  const beamlqr::control::CareResult lqr =
-      beamlqr::control::lqr(problem.A, problem.B, problem.Q, problem.R);
+  const beamlqr::control::CareResult lqr = beamlqr::test::lqr_of(study);
   const beamlqr::studies::NodalGains nodal =
       beamlqr::studies::nodal_gains(lqr.gain, study.modal, study.model.mass());
   CHECK(nodal.displacement.rows() == problem.B.cols());
@@ -79,7 +71,8 @@ TEST_CASE("eq. 44 round trip: nodal gains times Phi give the modal gains", "[stu
 }
 
 TEST_CASE("distributed gain blocks reassemble the nodal feedback", "[studies][eq44]") {
-  const BeamStudy study = small_study(LqrScenario::Distributed, ModeNormalization::MassNormalized);
+  const BeamStudy study =
+      small_study(LqrScenario::Distributed, 6, ModeNormalization::MassNormalized);
   const int dofs = static_cast<int>(study.model.free_dofs());
   const beamlqr::studies::NodalGains nodal{MatrixXd::Random(dofs, dofs),
                                            MatrixXd::Random(dofs, dofs)};
@@ -125,7 +118,7 @@ TEST_CASE("distributed gain blocks reassemble the nodal feedback", "[studies][eq
 }
 
 TEST_CASE("nodal gain functions reject non-conforming sizes", "[studies][eq44]") {
-  const BeamStudy study = small_study(LqrScenario::Point, ModeNormalization::MassNormalized);
+  const BeamStudy study = small_study(LqrScenario::Point, 6, ModeNormalization::MassNormalized);
   const auto dofs = study.model.free_dofs();
   CHECK_THROWS_AS(
       beamlqr::studies::nodal_gains(MatrixXd::Zero(3, 5), study.modal, study.model.mass()),
