@@ -33,6 +33,7 @@
 
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"
+#include "dense_kernels.hpp"
 #include "hamiltonian_balancing.hpp"  // private (lib/src/control): the white-box floor row
 #include "real_schur.hpp"
 #include "run_benchmarks.hpp"
@@ -161,13 +162,8 @@ void BM_HamiltonianSchurForm(benchmark::State& state) {
 void BM_DenseProduct(benchmark::State& state) {
   const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
   const Eigen::Index order = 2 * problem.A.rows();
-  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(order, order);
-  const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(order, order);
-  Eigen::MatrixXd Z(order, order);
-  for (auto _ : state) {
-    Z.noalias() = X * Y;
-    benchmark::DoNotOptimize(Z.data());
-  }
+  beamlqr::benchmarks::time_dense_product(state, Eigen::MatrixXd::Random(order, order),
+                                          Eigen::MatrixXd::Random(order, order));
   set_counters(state, problem, 0.0, 0.0);
 }
 

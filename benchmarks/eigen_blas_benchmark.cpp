@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "dense_kernels.hpp"
 #include "run_benchmarks.hpp"
 
 namespace {
@@ -24,30 +25,12 @@ void BM_Inverse(benchmark::State& state) {
 
 void BM_Product(benchmark::State& state) {
   const Eigen::Index order = state.range(0);
-  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(order, order);
-  const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(order, order);
-  Eigen::MatrixXd Z(order, order);
-  for (auto _ : state) {
-    Z.noalias() = X * Y;
-    benchmark::DoNotOptimize(Z.data());
-  }
+  beamlqr::benchmarks::time_dense_product(state, Eigen::MatrixXd::Random(order, order),
+                                          Eigen::MatrixXd::Random(order, order));
 }
 
-// Orders 2n of the distributed-scenario Hamiltonians at 20, 50, 100, 200 elements.
-BENCHMARK(BM_Inverse)
-    ->Arg(152)
-    ->Arg(392)
-    ->Arg(792)
-    ->Arg(1592)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_Product)
-    ->Arg(152)
-    ->Arg(392)
-    ->Arg(792)
-    ->Arg(1592)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_Inverse)->Apply(beamlqr::benchmarks::hamiltonian_orders);
+BENCHMARK(BM_Product)->Apply(beamlqr::benchmarks::hamiltonian_orders);
 
 }  // namespace
 

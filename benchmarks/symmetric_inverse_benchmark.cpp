@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "dense_kernels.hpp"
 #include "run_benchmarks.hpp"
 
 extern "C" {
@@ -100,29 +101,15 @@ void BM_BoundedBunchKaufmanInverse(benchmark::State& state) {
 
 void BM_Product(benchmark::State& state) {
   const int order = static_cast<int>(state.range(0));
-  const Eigen::MatrixXd X = symmetric_indefinite(order);
-  const Eigen::MatrixXd Y = symmetric_indefinite(order);
-  Eigen::MatrixXd Z(order, order);
-  for (auto _ : state) {
-    Z.noalias() = X * Y;
-    benchmark::DoNotOptimize(Z.data());
-  }
+  beamlqr::benchmarks::time_dense_product(state, symmetric_indefinite(order),
+                                          symmetric_indefinite(order));
 }
 
-// Orders 2n of the Hamiltonians at 20, 50, 100, 200 elements.
-void orders(benchmark::internal::Benchmark* benchmark) {
-  for (const int order : {152, 392, 792, 1592}) benchmark->Arg(order);
-  benchmark->ArgName("order");
-  benchmark->Unit(benchmark::kMillisecond);
-  benchmark->MeasureProcessCPUTime();
-  benchmark->UseRealTime();
-}
-
-BENCHMARK(BM_LuInverse)->Apply(orders);
-BENCHMARK(BM_BunchKaufmanFactor)->Apply(orders);
-BENCHMARK(BM_BunchKaufmanInverse)->Apply(orders);
-BENCHMARK(BM_BoundedBunchKaufmanInverse)->Apply(orders);
-BENCHMARK(BM_Product)->Apply(orders);
+BENCHMARK(BM_LuInverse)->Apply(beamlqr::benchmarks::hamiltonian_orders);
+BENCHMARK(BM_BunchKaufmanFactor)->Apply(beamlqr::benchmarks::hamiltonian_orders);
+BENCHMARK(BM_BunchKaufmanInverse)->Apply(beamlqr::benchmarks::hamiltonian_orders);
+BENCHMARK(BM_BoundedBunchKaufmanInverse)->Apply(beamlqr::benchmarks::hamiltonian_orders);
+BENCHMARK(BM_Product)->Apply(beamlqr::benchmarks::hamiltonian_orders);
 
 }  // namespace
 

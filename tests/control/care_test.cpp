@@ -256,32 +256,21 @@ TEST_CASE("CARE with a cross term equals the completed-square problem", "[care]"
   CHECK(relative_difference(with_cross.gain, gain) <= kClosedFormTolerance);
 }
 
-TEST_CASE("sign-function iteration limit is a status, not an exception", "[care]") {
-  const beamlqr::studies::LqrProblem problem =
-      beam_problem(beamlqr::studies::LqrScenario::Distributed, 5);
-  CareOptions options;
-  options.method = CareMethod::SignFunction;
-  options.max_iterations = 2;
-  const CareResult result = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
-  CHECK(result.info == beamlqr::ComputationInfo::NoConvergence);
-  CHECK(result.iterations == 2);
-  CHECK(result.refinement_steps == 0);
-  CHECK(result.report().find("no-convergence") != std::string::npos);
-}
-
-TEST_CASE("doubling iteration limit is a status, not an exception", "[care]") {
+TEST_CASE("an iteration limit is a status, not an exception", "[care]") {
+  const CareMethod method = GENERATE(CareMethod::SignFunction, CareMethod::Doubling);
+  CAPTURE(to_string(method));
   const beamlqr::studies::LqrProblem problem =
       beam_problem(beamlqr::studies::LqrScenario::Point, 5);
   CareOptions options;
-  options.method = CareMethod::Doubling;
-  // Unlimited, the beam needs more than 5 steps (checked first, so the limit is reached).
+  options.method = method;
   const CareResult converged = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
   REQUIRE(converged.info == beamlqr::ComputationInfo::Success);
-  REQUIRE(converged.iterations > 5);
-  options.max_iterations = 5;
+  REQUIRE(converged.iterations >= 2);
+  // One step short of convergence: the iterate is returned unrefined, with its status.
+  options.max_iterations = converged.iterations - 1;
   const CareResult result = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
   CHECK(result.info == beamlqr::ComputationInfo::NoConvergence);
-  CHECK(result.iterations == 5);
+  CHECK(result.iterations == options.max_iterations);
   CHECK(result.refinement_steps == 0);
   CHECK(result.report().find("no-convergence") != std::string::npos);
 }

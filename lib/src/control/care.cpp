@@ -210,6 +210,16 @@ MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q)
   return std::move(*solution);
 }
 
+// The result of an iterative method (sign function, doubling): its P, step count and status.
+template <class IterativeSolution>
+MethodSolution iterative_solution(const IterativeSolution& iteration) {
+  MethodSolution solution;
+  solution.P = iteration.P;
+  solution.iterations = iteration.iterations;
+  solution.info = iteration.info;
+  return solution;
+}
+
 MethodSolution solve_by_sign_function(const Matrix& A, const Matrix& G, const Matrix& Q,
                                       int max_iterations) {
   const SignFunctionCareSolution<double> sign =
@@ -218,11 +228,7 @@ MethodSolution solve_by_sign_function(const Matrix& A, const Matrix& G, const Ma
     throw_no_stabilizing_solution("the sign-function iterate became singular after " +
                                   std::to_string(sign.iterations) + " steps");
   }
-  MethodSolution solution;
-  solution.P = sign.P;
-  solution.iterations = sign.iterations;
-  solution.info = sign.info;
-  return solution;
+  return iterative_solution(sign);
 }
 
 MethodSolution solve_by_doubling(const Matrix& A, const Matrix& G, const Matrix& Q,
@@ -235,12 +241,8 @@ MethodSolution solve_by_doubling(const Matrix& A, const Matrix& G, const Matrix&
                                   ") met a singular or non-finite iterate after " +
                                   std::to_string(doubling.iterations) + " steps");
   }
-  MethodSolution solution;
-  solution.P = doubling.P;
-  solution.iterations = doubling.iterations;
-  solution.info = doubling.info;
   *symmetry_defect = doubling.symmetry_defect;
-  return solution;
+  return iterative_solution(doubling);
 }
 
 double symmetry_defect(const Matrix& P) {
