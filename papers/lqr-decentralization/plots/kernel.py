@@ -61,6 +61,30 @@ def tidy(ax):
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
 
 
+def plot_truncations(ax, columns, name, ntrs, palette, lw, labelled=True):
+    """One curve per truncation N_tr of the profile columns `name`_N<ntr>."""
+    for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
+        ax.plot(columns["xi"], columns[f"{name}_N{ntr}"], color=colour, lw=lw,
+                zorder=on_top(i, len(ntrs)),
+                label=f"$N_{{tr}}$ = {ntr}" if labelled else None)
+
+
+def plot_green_limit(ax, columns, coefficient):
+    """The N_tr -> infinity limit c G(x0, xi) of a kernel's regular part."""
+    ax.plot(columns["xi"], [coefficient * g for g in columns["green"]], color="crimson",
+            lw=1.6, ls="--", zorder=20, label=coefficient_label(coefficient))
+
+
+def frame_panel(ax, x0, title, xlabel):
+    """The feedback point x0 as a dotted line; the panel's title and xi axis label."""
+    ax.axvline(x0, color="0.6", lw=0.6, ls=":")
+    if title:
+        ax.set_title(f"$x_0$ = {x0:.4g}", pad=12)
+    if xlabel:
+        ax.set_xlabel(r"$\xi$ (normalised position, L = 1)")
+    tidy(ax)
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit("usage: kernel.py DATA_DIR FIGURES_DIR")
@@ -81,13 +105,8 @@ def main():
     fig, axes = plt.subplots(1, len(x0s), figsize=(width, 3.6), squeeze=False,
                              gridspec_kw={"wspace": 0.3})
     for ax, x0, columns in zip(axes[0], x0s, profiles):
-        for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
-            ax.plot(columns["xi"], columns[f"paper_N{ntr}"], color=colour, lw=1.0,
-                    zorder=on_top(i, len(ntrs)), label=f"$N_{{tr}}$ = {ntr}")
-        ax.axvline(x0, color="0.6", lw=0.6, ls=":")
-        ax.set_title(f"$x_0$ = {x0:.4g}", pad=12)
-        ax.set_xlabel(r"$\xi$ (normalised position, L = 1)")
-        tidy(ax)
+        plot_truncations(ax, columns, "paper", ntrs, palette, lw=1.0)
+        frame_panel(ax, x0, title=True, xlabel=True)
     axes[0][0].set_ylabel(r"$K(x_0, \xi)$ (per unit length$^2$)")
     axes[0][-1].legend(loc="upper right")
     fig.suptitle("Paper's feedback kernel, eq. 30 (normalised clamped-clamped beam)", y=1.02)
@@ -99,19 +118,12 @@ def main():
                              gridspec_kw={"wspace": 0.3, "hspace": 0.25})
     for j, (x0, columns) in enumerate(zip(x0s, profiles)):
         top, bottom = axes[0][j], axes[1][j]
-        for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
-            top.plot(columns["xi"], columns[f"velocity_N{ntr}"], color=colour, lw=1.0,
-                     zorder=on_top(i, len(ntrs)), label=f"$N_{{tr}}$ = {ntr}")
-            bottom.plot(columns["xi"], columns[f"position_regular_N{ntr}"], color=colour,
-                        lw=1.1, zorder=on_top(i, len(ntrs)))
-        limit = [c_position * g for g in columns["green"]]
-        bottom.plot(columns["xi"], limit, color="crimson", lw=1.6, ls="--", zorder=20,
-                    label=coefficient_label(c_position))
-        top.set_title(f"$x_0$ = {x0:.4g}", pad=12)
-        for ax in (top, bottom):
-            ax.axvline(x0, color="0.6", lw=0.6, ls=":")
-            tidy(ax)
-        bottom.set_xlabel(r"$\xi$ (normalised position, L = 1)")
+        plot_truncations(top, columns, "velocity", ntrs, palette, lw=1.0)
+        plot_truncations(bottom, columns, "position_regular", ntrs, palette, lw=1.1,
+                         labelled=False)
+        plot_green_limit(bottom, columns, c_position)
+        frame_panel(top, x0, title=True, xlabel=False)
+        frame_panel(bottom, x0, title=False, xlabel=True)
     axes[0][0].set_ylabel(r"velocity kernel $K_v(x_0, \xi)$")
     position_label = (r"position kernel $K_p(x_0, \xi)$" if cost == "state"
                       else r"$K_p - \frac{1}{2} D_N$ (regular part)")
@@ -126,15 +138,9 @@ def main():
     fig, axes = plt.subplots(1, len(x0s), figsize=(width, 3.6), squeeze=False,
                              gridspec_kw={"wspace": 0.3})
     for ax, x0, columns in zip(axes[0], x0s, profiles):
-        for i, (colour, ntr) in enumerate(zip(palette, ntrs)):
-            ax.plot(columns["xi"], columns[f"velocity_regular_N{ntr}"], color=colour, lw=1.1,
-                    zorder=on_top(i, len(ntrs)), label=f"$N_{{tr}}$ = {ntr}")
-        ax.plot(columns["xi"], [c_velocity * g for g in columns["green"]], color="crimson",
-                lw=1.6, ls="--", zorder=20, label=coefficient_label(c_velocity))
-        ax.axvline(x0, color="0.6", lw=0.6, ls=":")
-        ax.set_title(f"$x_0$ = {x0:.4g}", pad=12)
-        ax.set_xlabel(r"$\xi$ (normalised position, L = 1)")
-        tidy(ax)
+        plot_truncations(ax, columns, "velocity_regular", ntrs, palette, lw=1.1)
+        plot_green_limit(ax, columns, c_velocity)
+        frame_panel(ax, x0, title=True, xlabel=True)
     axes[0][0].set_ylabel(r"$K_v - w_\infty D_N$ (regular part)")
     axes[0][-1].legend(loc="best")
     fig.suptitle(f"Regular part of the velocity kernel, {cost} cost", y=1.02)
