@@ -12,53 +12,43 @@ namespace fs = std::filesystem;
 using namespace beamlqr::test;
 
 TEST_CASE("beamlqr fem writes the cross-validation of the default beam", "[cli]") {
-  const fs::path dir = fresh_temp_dir("fem");
-  const auto result = run_beamlqr("fem --convergence 10,20,40 --out '" + dir.string() + "'");
-  REQUIRE(result.status == 0);
-  CHECK(result.err.empty());
-  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
-  REQUIRE(summary["omega_fem"].size() == 98);  // 2 x 49 free DOFs
-  REQUIRE(summary["omega_analytic"].size() == 98);
-  REQUIRE(summary["relative_error"].size() == 98);
+  const SuccessfulRun run("fem", "fem --convergence 10,20,40");
+  CHECK(run.result.err.empty());
+  REQUIRE(run.summary["omega_fem"].size() == 98);  // 2 x 49 free DOFs
+  REQUIRE(run.summary["omega_analytic"].size() == 98);
+  REQUIRE(run.summary["relative_error"].size() == 98);
   // Issue 4: 20.423923 vs 20.423922 rad/s, relative error ~5.6e-8.
-  CHECK(summary["omega_fem"][0].get<double>() == Approx(20.423923).margin(5e-7));
-  CHECK(summary["omega_analytic"][0].get<double>() == Approx(20.423922).margin(5e-7));
-  CHECK(summary["relative_error"][0].get<double>() == Approx(5.6e-8).epsilon(0.02));
-  REQUIRE(summary["convergence_order"].size() == 5);
-  for (const auto& order : summary["convergence_order"]) CHECK(order.get<double>() >= 3.8);
-  REQUIRE(summary["mac"].size() == 10);
-  for (const auto& mac : summary["mac"]) CHECK(mac.get<double>() >= 1 - 1e-9);
-  CHECK(summary["boundary_condition"] == "clamped-clamped");
-  CHECK(slurp(dir / "frequencies.csv")
+  CHECK(run.summary["omega_fem"][0].get<double>() == Approx(20.423923).margin(5e-7));
+  CHECK(run.summary["omega_analytic"][0].get<double>() == Approx(20.423922).margin(5e-7));
+  CHECK(run.summary["relative_error"][0].get<double>() == Approx(5.6e-8).epsilon(0.02));
+  REQUIRE(run.summary["convergence_order"].size() == 5);
+  for (const auto& order : run.summary["convergence_order"]) CHECK(order.get<double>() >= 3.8);
+  REQUIRE(run.summary["mac"].size() == 10);
+  for (const auto& mac : run.summary["mac"]) CHECK(mac.get<double>() >= 1 - 1e-9);
+  CHECK(run.summary["boundary_condition"] == "clamped-clamped");
+  CHECK(slurp(run.dir / "frequencies.csv")
             .rfind("mode,omega_fem,omega_analytic,relative_error,rounding_bound\n", 0) == 0);
-  CHECK(line_count(slurp(dir / "frequencies.csv")) == 99);
-  CHECK(line_count(slurp(dir / "convergence.csv")) == 1 + 3 * 5);
-  CHECK(line_count(slurp(dir / "convergence_order.csv")) == 1 + 5);
-  CHECK(line_count(slurp(dir / "mac.csv")) == 11);
-  const std::string shapes = slurp(dir / "mode_shapes.csv");
+  CHECK(line_count(slurp(run.dir / "frequencies.csv")) == 99);
+  CHECK(line_count(slurp(run.dir / "convergence.csv")) == 1 + 3 * 5);
+  CHECK(line_count(slurp(run.dir / "convergence_order.csv")) == 1 + 5);
+  CHECK(line_count(slurp(run.dir / "mac.csv")) == 11);
+  const std::string shapes = slurp(run.dir / "mode_shapes.csv");
   CHECK(shapes.rfind("x_m,fem_1,analytic_1,fem_2,analytic_2,", 0) == 0);
   CHECK(line_count(shapes) == 1 + 8 * 50 + 1);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("beamlqr fem runs the other boundary conditions and a mode count", "[cli]") {
-  const fs::path dir = fresh_temp_dir("fem-bc");
-  const auto cantilever = run_beamlqr(
-      "fem --bc clamped-free --elements 20 --modes 6 "
-      "--convergence 10,20,40 --out '" +
-      dir.string() + "'");
-  REQUIRE(cantilever.status == 0);
-  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
-  CHECK(summary["omega_fem"].size() == 6);
-  CHECK(summary["boundary_condition"] == "clamped-free");
-  CHECK(summary["mac"].empty());  // no analytic cantilever shapes
-  CHECK_FALSE(fs::exists(dir / "mac.csv"));
-  CHECK(slurp(dir / "mode_shapes.csv").rfind("x_m,fem_1,fem_2,fem_3,fem_4\n", 0) == 0);
-  for (const auto& error : summary["relative_error"]) CHECK(error.get<double>() > 0.0);
+  const SuccessfulRun cantilever(
+      "fem-bc", "fem --bc clamped-free --elements 20 --modes 6 --convergence 10,20,40");
+  CHECK(cantilever.summary["omega_fem"].size() == 6);
+  CHECK(cantilever.summary["boundary_condition"] == "clamped-free");
+  CHECK(cantilever.summary["mac"].empty());  // no analytic cantilever shapes
+  CHECK_FALSE(fs::exists(cantilever.dir / "mac.csv"));
+  CHECK(slurp(cantilever.dir / "mode_shapes.csv").rfind("x_m,fem_1,fem_2,fem_3,fem_4\n", 0) == 0);
+  for (const auto& error : cantilever.summary["relative_error"]) CHECK(error.get<double>() > 0.0);
   const auto pinned = run_beamlqr("fem --bc pinned-pinned --elements 8 --convergence 4,8 --out '" +
-                                  dir.string() + "'");
+                                  cantilever.dir.string() + "'");
   CHECK(pinned.status == 0);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("beamlqr fem rejects bad input with one line, status 2 and no files", "[cli]") {

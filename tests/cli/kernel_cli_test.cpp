@@ -12,17 +12,13 @@ namespace fs = std::filesystem;
 using namespace beamlqr::test;
 
 TEST_CASE("beamlqr kernel writes profiles, metrics and the summary", "[cli]") {
-  const fs::path dir = fresh_temp_dir("kernel");
-  const auto result =
-      run_beamlqr("kernel --ntr 5,20 --x0 0.25,1/3 --grid 201 --out '" + dir.string() + "'");
-  REQUIRE(result.status == 0);
-  CHECK(result.err.empty());
-  CHECK(line_count(result.out) == 5);  // header + 2 x 2 rows
-  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
-  CHECK(summary["study"] == "kernel");
-  CHECK(summary["cost"] == "state");
-  REQUIRE(summary["kernels"].size() == 4);
-  for (const nlohmann::json& entry : summary["kernels"]) {
+  const SuccessfulRun run("kernel", "kernel --ntr 5,20 --x0 0.25,1/3 --grid 201");
+  CHECK(run.result.err.empty());
+  CHECK(line_count(run.result.out) == 5);  // header + 2 x 2 rows
+  CHECK(run.summary["study"] == "kernel");
+  CHECK(run.summary["cost"] == "state");
+  REQUIRE(run.summary["kernels"].size() == 4);
+  for (const nlohmann::json& entry : run.summary["kernels"]) {
     for (const char* key :
          {"ntr", "x0", "peak_paper", "peak_velocity", "peak_position", "fwhm", "mass_fraction_005"})
       CHECK(entry.contains(key));
@@ -34,31 +30,25 @@ TEST_CASE("beamlqr kernel writes profiles, metrics and the summary", "[cli]") {
     CHECK(entry["peak_velocity"].get<double>() > 1);
   }
   // x0 = 1/3 is not a grid node: it is inserted, so its profile has 202 rows + header.
-  const std::string third = slurp(dir / "profiles_x0_0.3333333333333333.csv");
+  const std::string third = slurp(run.dir / "profiles_x0_0.3333333333333333.csv");
   CHECK(line_count(third) == 203);
   CHECK(third.rfind("xi,paper_N5,paper_regular_N5,velocity_N5,", 0) == 0);
-  CHECK(line_count(slurp(dir / "profiles_x0_0.25.csv")) == 202);
-  const std::string metrics = slurp(dir / "metrics.csv");
+  CHECK(line_count(slurp(run.dir / "profiles_x0_0.25.csv")) == 202);
+  const std::string metrics = slurp(run.dir / "metrics.csv");
   CHECK(metrics.rfind("kernel,cost,ntr,x0,peak,", 0) == 0);
   CHECK(line_count(metrics) == 1 + 3 * 4);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("beamlqr kernel --cost energy gives the sqrt 2 and 1/2 delta weights", "[cli]") {
-  const fs::path dir = fresh_temp_dir("kernel-energy");
-  const auto result =
-      run_beamlqr("kernel --ntr 40 --x0 0.5 --grid 101 --cost energy --out '" + dir.string() + "'");
-  REQUIRE(result.status == 0);
-  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
-  CHECK(summary["cost"] == "energy");
-  const nlohmann::json& metrics = summary["kernels"][0]["metrics"];
+  const SuccessfulRun run("kernel-energy", "kernel --ntr 40 --x0 0.5 --grid 101 --cost energy");
+  CHECK(run.summary["cost"] == "energy");
+  const nlohmann::json& metrics = run.summary["kernels"][0]["metrics"];
   CHECK(metrics["velocity"]["delta_weight"].get<double>() == std::sqrt(2.0));
   CHECK(metrics["position"]["delta_weight"].get<double>() == 0.5);
   // K_v ~ sqrt 2 D_N and K_p ~ D_N / 2 on the diagonal: ratio -> 2 sqrt 2 up to O(1/gamma_1).
-  const double ratio = summary["kernels"][0]["peak_velocity"].get<double>() /
-                       summary["kernels"][0]["peak_position"].get<double>();
+  const double ratio = run.summary["kernels"][0]["peak_velocity"].get<double>() /
+                       run.summary["kernels"][0]["peak_position"].get<double>();
   CHECK(std::abs(ratio - 2 * std::sqrt(2.0)) < 0.01);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("beamlqr kernel rejects bad input with one line, status 2 and no files", "[cli]") {

@@ -10,18 +10,16 @@ namespace fs = std::filesystem;
 using namespace beamlqr::test;
 
 TEST_CASE("beamlqr roots prints and writes the roots", "[cli]") {
-  const fs::path dir = fresh_temp_dir("roots");
-  const auto result = run_beamlqr("roots --count 5 --out '" + dir.string() + "'");
-  REQUIRE(result.status == 0);
-  CHECK(result.err.empty());
-  CHECK(result.out.find("4.730040744862704") != std::string::npos);
-  const std::string csv = slurp(dir / "roots.csv");
+  const SuccessfulRun run("roots", "roots --count 5");
+  CHECK(run.result.err.empty());
+  CHECK(run.result.out.find("4.730040744862704") != std::string::npos);
+  const std::string csv = slurp(run.dir / "roots.csv");
   CHECK(csv.rfind("n,k_n,sigma_n,omega_n\n", 0) == 0);
   CHECK(line_count(csv) == 6);
-  const std::string summary = slurp(dir / "summary.json");
+  // The digits as written, not as parsed back.
+  const std::string summary = slurp(run.dir / "summary.json");
   CHECK(summary.find("\"roots\"") != std::string::npos);
   CHECK(summary.find("17.27875965739948") != std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("beamlqr roots rejects bad input with one line and status 2", "[cli]") {

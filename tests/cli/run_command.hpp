@@ -7,8 +7,9 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
-#include <initializer_list>
 #include <fstream>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -40,8 +41,8 @@ inline CommandResult run_beamlqr(const std::string& arguments) {
   const std::filesystem::path capture = fresh_temp_dir("capture");
   std::filesystem::create_directories(capture);
   const std::string command = std::string("'") + BEAMLQR_CLI_PATH + "' " + arguments + " >'" +
-                              (capture / "out").string() + "' 2>'" +
-                              (capture / "err").string() + "' </dev/null";
+                              (capture / "out").string() + "' 2>'" + (capture / "err").string() +
+                              "' </dev/null";
   const int raw = std::system(command.c_str());
   CommandResult result;
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -50,6 +51,26 @@ inline CommandResult run_beamlqr(const std::string& arguments) {
   std::filesystem::remove_all(capture);
   return result;
 }
+
+/// `beamlqr <arguments> --out DIR` into a fresh folder DIR, for tests of a run that must
+/// succeed: construction REQUIREs exit status 0 and parses DIR/summary.json, and destruction
+/// removes DIR, also when a later CHECK or REQUIRE of the test fails.
+struct SuccessfulRun {
+  SuccessfulRun(const std::string& tag, const std::string& arguments)
+      : dir(fresh_temp_dir(tag)), result(run_beamlqr(arguments + " --out '" + dir.string() + "'")) {
+    CAPTURE(arguments, result.err);  // a failure points here, so say which command it was
+    REQUIRE(result.status == 0);
+    summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  }
+  ~SuccessfulRun() { std::filesystem::remove_all(dir); }
+  // One owner per folder: a copy would remove it a second time.
+  SuccessfulRun(const SuccessfulRun&) = delete;
+  SuccessfulRun& operator=(const SuccessfulRun&) = delete;
+
+  std::filesystem::path dir;
+  CommandResult result;
+  nlohmann::json summary;
+};
 
 /// Number of lines of `text` (a trailing newline does not open a new line).
 inline int line_count(const std::string& text) {
