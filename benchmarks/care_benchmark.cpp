@@ -1,10 +1,11 @@
 // Cost and accuracy of the CARE solvers on the finite element beam as the element count
-// grows: solve_care with each method, SLICOT's SB02OD (generalized Schur on the extended
-// pencil) and SB02MD (Schur on the Hamiltonian, SCAL = 'G') on the same matrices in the same
-// run, one dense (2n) x (2n) product as the floor of a dense O(n^3) method, the real Schur
-// form of the balanced Hamiltonian alone (LAPACK dgees), the Schur method's own floor, and
-// SLICOT's structure-preserving MB03XD + MB03ZD on the same balanced Hamiltonian (white-box
-// rows: they use the library's private balancing and dgees wrapper).
+// grows: solve_care with each method (and the Schur method's unrefined P0 without the
+// condition estimate), SLICOT's SB02OD (generalized Schur on the extended pencil) and SB02MD
+// (Schur on the Hamiltonian, SCAL = 'G') on the same matrices in the same run, one dense
+// (2n) x (2n) product as the floor of a dense O(n^3) method, the real Schur form of the
+// balanced Hamiltonian alone (LAPACK dgees), the Schur method's own floor, and SLICOT's
+// structure-preserving MB03XD + MB03ZD on the same balanced Hamiltonian (white-box rows: they
+// use the library's private balancing and dgees wrapper).
 //
 //   bench_care [--large] [--benchmark_out=care.json --benchmark_out_format=json]
 //   bench_care [--large] --export-problems=DIR
@@ -107,12 +108,15 @@ LqrScenario scenario_of(const benchmark::State& state) {
   return state.range(1) == 0 ? LqrScenario::Distributed : LqrScenario::Point;
 }
 
+// solve_care with `method`; with `refine` false, no Newton-Kleinman step: with
+// estimate_condition also false, the least a complete solve of that method does.
 void run_solve_care(benchmark::State& state, beamlqr::control::CareMethod method,
-                    bool estimate_condition) {
+                    bool estimate_condition, bool refine) {
   const LqrProblem& problem = problem_for(scenario_of(state), static_cast<int>(state.range(0)));
   beamlqr::control::CareOptions options;
   options.method = method;
   options.estimate_condition = estimate_condition;
+  if (!refine) options.max_refinement_steps = 0;
   beamlqr::control::CareResult result;
   for (auto _ : state) {
     result = beamlqr::control::solve_care(problem.A, problem.B, problem.Q, problem.R, options);
@@ -336,11 +340,16 @@ void register_benchmarks() {
       {"CareDoubling", CareMethod::Doubling},
       {"CareSchur", CareMethod::Schur}};
   for (const auto& [name, method] : methods) {
-    benchmark::RegisterBenchmark(name, run_solve_care, method, true)->Apply(element_counts);
+    benchmark::RegisterBenchmark(name, run_solve_care, method, true, true)->Apply(element_counts);
     benchmark::RegisterBenchmark((std::string(name) + "NoCondition").c_str(), run_solve_care,
-                                 method, false)
+                                 method, false, true)
         ->Apply(element_counts);
   }
+  // The Schur method's P0 alone: how much of the solve the refinement and the condition
+  // estimate take, and what the refinement step buys in residual.
+  benchmark::RegisterBenchmark("CareSchurUnrefinedNoCondition", run_solve_care, CareMethod::Schur,
+                               false, false)
+      ->Apply(element_counts);
 #ifdef BEAMLQR_HAVE_SLICOT
   benchmark::RegisterBenchmark("SlicotSB02OD", BM_SlicotSB02OD)->Apply(element_counts);
   benchmark::RegisterBenchmark("SlicotSB02MD", BM_SlicotSB02MD)->Apply(element_counts);

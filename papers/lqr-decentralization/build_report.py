@@ -255,6 +255,34 @@ def care_benchmark_table(argument=""):
                  body) + note
 
 
+def schur_time_budget_table(argument="benchmarks/full-sweep"):
+    """Where the Schur method's time goes, in units of one (2n)x(2n) product of the same run:
+    the Hamiltonian's Schur form alone, P0 alone (no refinement, no condition estimate), the
+    solve without and with the condition estimate; and the residual before and after the
+    refinement step. Argument: the benchmark folder, relative to this file."""
+    directory = pathlib.Path(__file__).parent / argument
+    _, entries = load_benchmark(directory / "care_benchmark.json")
+    columns = ("HamiltonianSchurForm", "CareSchurUnrefinedNoCondition", "CareSchurNoCondition",
+               "CareSchur")
+    body = []
+    for scenario, label in ((0, "distributed"), (1, "point")):
+        for elements in sorted({e for (_, sc, e) in entries if sc == scenario}):
+            floor = entries.get(("DenseProduct", scenario, elements))
+            runs = [entries.get((name, scenario, elements)) for name in columns]
+            if floor is None or None in runs:
+                continue
+            body.append([label, str(elements), str(int(runs[-1]["states"])),
+                         fmt(floor["cpu_time"], 3) + " " + floor["time_unit"]]
+                        + [fmt(run["cpu_time"] / floor["cpu_time"], 3) + "×" for run in runs]
+                        + [fmt(runs[1]["relative_residual"], 2),
+                           fmt(runs[-1]["relative_residual"], 2)])
+    if not body:
+        raise ValueError(f"no complete Schur time budget in {directory}")
+    return table(["scenario", "elements", "states", "(2n)² GEMM", "Schur form of H",
+                  "P0 alone", "solve, no estimate", "solve (default)", "residual of P0",
+                  "residual refined"], body)
+
+
 GENERATORS = {name: fn for name, fn in globals().items()
               if callable(fn) and (name.endswith("_table") or name.endswith("_table_x0")
                                    or name.startswith("section_"))}

@@ -14,6 +14,7 @@ import pathlib
 import sys
 
 import matplotlib.pyplot as plt
+from matplotlib.ticker import NullLocator
 
 from plot_common import save
 
@@ -21,6 +22,7 @@ SCENARIOS = {0: "distributed actuators (Sec. 3.4.1)", 1: "point forces (Sec. 3.4
 LABELS = {
     "CareSchur": "solve_care, Schur (default)",
     "CareSchurNoCondition": "solve_care, Schur, no condition estimate",
+    "CareSchurUnrefinedNoCondition": "solve_care, Schur, P0 alone (no refinement, no estimate)",
     "CareSignFunction": "solve_care, sign function",
     "CareSignFunctionNoCondition": "solve_care, sign function, no condition estimate",
     "CareDoubling": "solve_care, doubling (SDA)",
@@ -34,6 +36,7 @@ LABELS = {
 STYLES = {
     "CareSchur": ("tab:blue", "o", "-"),
     "CareSchurNoCondition": ("tab:blue", "o", ":"),
+    "CareSchurUnrefinedNoCondition": ("tab:cyan", "o", "-."),
     "CareSignFunction": ("tab:orange", "s", "-"),
     "CareSignFunctionNoCondition": ("tab:orange", "s", ":"),
     "CareDoubling": ("tab:green", "D", "-"),
@@ -87,7 +90,8 @@ def plot(series, figures, quantity, name):
                 continue
             if quantity == "residual" and method in ("DenseProduct", "HamiltonianSchurForm"):
                 continue
-            if quantity == "residual" and method.endswith("NoCondition"):
+            if (quantity == "residual" and method.endswith("NoCondition")
+                    and "Unrefined" not in method):
                 continue  # same solution as the method with the estimate
             color, marker, line = STYLES[method]
             solved = [p for p in points if not p[3]]
@@ -98,14 +102,19 @@ def plot(series, figures, quantity, name):
             if quantity == "residual" and failures:
                 axis.plot([p[0] for p in failures], [1.0] * len(failures), color=color,
                           marker="X", linestyle="none", markersize=10,
-                          label=LABELS[method] + ": failed (INFO != 0), drawn at 1")
+                          label=LABELS[method] + ": failed (INFO ≠ 0), drawn at 1")
             timed_failures = [p for p in failures if p[1] == p[1]]  # not NaN
             if quantity == "time" and timed_failures:
                 axis.plot([p[0] for p in timed_failures], [p[1] for p in timed_failures],
                           color=color, marker="X", linestyle="none", markersize=10,
-                          label=LABELS[method] + ": failed (INFO != 0) after this time")
+                          label=LABELS[method] + ": failed (INFO ≠ 0) after this time")
         axis.set_xscale("log")
         axis.set_yscale("log")
+        # Ticks at the element counts measured (a log axis labels only the decades).
+        counts = sorted({p[0] for (_, sc), points in series.items() if sc == scenario
+                         for p in points})
+        axis.set_xticks(counts, [str(c) for c in counts])
+        axis.xaxis.set_minor_locator(NullLocator())
         axis.set_xlabel("finite elements $N_e$ (states $4N_e - 4$)")
         if quantity == "time":
             axis.set_ylabel("CPU time per solve (s, one core)")
@@ -123,8 +132,10 @@ def plot(series, figures, quantity, name):
             labels.setdefault(label, handle)
     figure.legend(labels.values(), labels.keys(), loc="lower center", ncol=3, fontsize=8,
                   frameon=False)
-    figure.tight_layout(rect=(0, 0.03 + 0.045 * ((len(labels) + 2) // 3), 1, 1))
-    save(figure, figures, f"{name}_{quantity}")
+    # About 0.028 of the figure's height per legend row of 3 at 8 pt; "tight" keeps the
+    # legend's widest labels inside the image.
+    figure.tight_layout(rect=(0, 0.02 + 0.028 * ((len(labels) + 2) // 3), 1, 1))
+    save(figure, figures, f"{name}_{quantity}", bbox_inches="tight")
 
 
 def main(argv):
