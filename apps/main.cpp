@@ -8,7 +8,9 @@
 #include "beamlqr/core/error.hpp"
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{
       "beamlqr: LQR decentralization of a clamped-clamped Euler-Bernoulli beam.\n"
       "Each subcommand documents itself with --help; defaults are the seed paper's values."};
@@ -36,4 +38,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+// Setting up the parser can throw too (CLI::ConstructionError on a badly declared option,
+// std::bad_alloc): still one line and a status, never std::terminate.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "beamlqr: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "beamlqr: internal error: unknown exception\n";
+  }
+  return 1;
 }

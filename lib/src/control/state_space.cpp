@@ -32,7 +32,8 @@ StateSpace::StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, 
           "StateSpace: A, B, C, D must have finite entries");
 }
 
-StateSpace::StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B)
+// By reference: the full constructor copies A and B once, and reads their sizes here.
+StateSpace::StateSpace(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B)
     : StateSpace(A, B, Eigen::MatrixXd::Identity(A.rows(), A.rows()),
                  Eigen::MatrixXd::Zero(A.rows(), B.cols())) {}
 

@@ -15,7 +15,7 @@ class StateSpace {
   StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, Eigen::MatrixXd D);
 
   /// Full-state output: C = I (n x n), D = 0. @throws as the full constructor.
-  StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B);
+  StateSpace(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
 
   [[nodiscard]] const Eigen::MatrixXd& a() const { return a_; }
   [[nodiscard]] const Eigen::MatrixXd& b() const { return b_; }
