@@ -6,11 +6,15 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <limits>
+#include <vector>
 
+#include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/sim/response_metrics.hpp"
 #include "beamlqr/studies/beam_study.hpp"
+#include "beamlqr/studies/nodal_gains.hpp"
 #include "studies/small_beam_study.hpp"
 
 namespace {
@@ -224,4 +228,116 @@ TEST_CASE("band trade-off: full width recovers J_LQR, k = 0 is reported", "[stud
   CHECK(results[0].displacement_banded_max_real != results[0].velocity_banded_max_real);
   CHECK_THROWS_AS(beamlqr::studies::band_tradeoff(study, lqr.gain, J_lqr, {-1}),
                   std::invalid_argument);
+}
+
+namespace {
+
+// D^-1 A D for D = diag(I, s I) on the two halves of a first-order form x = (q, q'), s the
+// power of two nearest the largest frequency: the blocks of [0, I; -K~, -C~] then scale like
+// omega_max instead of omega_max^2, and the eigenvalues are unchanged (exactly: D is a
+// power of two).
+MatrixXd energy_scaled(const MatrixXd& A, double largest_frequency) {
+  const Eigen::Index half = A.rows() / 2;
+  const double s = std::exp2(std::round(std::log2(largest_frequency)));
+  MatrixXd scaled = A;
+  scaled.topRightCorner(half, half) *= s;
+  scaled.bottomLeftCorner(half, half) /= s;
+  return scaled;
+}
+
+// The rightmost eigenvalue of A and a first-order bound on its error from a backward-stable
+// eigensolve (perturbation ||dA||_F <= 64 n eps ||A||_F, a generous multiple of Hessenberg
+// QR's n eps): |d lambda| <= kappa(lambda) ||dA||, kappa = ||x|| ||y|| / |y^H x| for the right
+// and left eigenvectors x, y (Wilkinson 1965, ch. 2); the global Bauer-Fike bound
+// kappa_2(V) ||dA|| is orders of magnitude looser on these non-normal loops.
+struct RightmostEigenvalue {
+  std::complex<double> value;
+  double error_bound = 0.0;
+};
+
+RightmostEigenvalue rightmost_eigenvalue(const MatrixXd& A) {
+  const Eigen::EigenSolver<MatrixXd> right(A);
+  const Eigen::EigenSolver<MatrixXd> left(A.transpose());  // A^T conj(y) = lambda conj(y)
+  Eigen::Index k = 0, l = 0;
+  right.eigenvalues().real().maxCoeff(&k);
+  const std::complex<double> lambda = right.eigenvalues()(k);
+  (left.eigenvalues().array() - lambda).abs().minCoeff(&l);
+  const Eigen::VectorXcd x = right.eigenvectors().col(k);
+  const Eigen::VectorXcd y = left.eigenvectors().col(l).conjugate();
+  const double kappa = x.norm() * y.norm() / std::abs(y.dot(x));
+  return {lambda, kappa * 64 * static_cast<double>(A.rows()) * kEpsilon * A.norm()};
+}
+
+}  // namespace
+
+TEST_CASE("banded loops: the same poles from the nodal second-order model", "[studies][band]") {
+  // An independent route to the poles band_tradeoff reports through modal coordinates (the
+  // banded nodal gains mapped back by eq. 44): M q'' + (C + L F2) q' + (K + L F1) q = 0 on
+  // the free DOFs, with the modal damping C = Phi^-T C_m Phi^-1, Phi^-1 = M_m^-1 Phi^T M,
+  // C_m = 2 zeta Omega M_m (eq. 37). On the paper's 50-element beam this confirms the report's
+  // finding that banding the distributed LQR destabilizes it (k = 1, 16, 32 of 49 nodes).
+  const int elements = GENERATE(6, 50);
+  const ModeNormalization normalization =
+      GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
+  CAPTURE(elements, normalization == ModeNormalization::MassNormalized);
+  const BeamStudy study = small_study(LqrScenario::Distributed, elements, normalization);
+  const beamlqr::control::CareResult lqr = lqr_of(study);
+  const std::vector<int> half_widths = {0, 1, 2, 16, 32};
+  const std::vector<beamlqr::studies::BandedGainResult> results = beamlqr::studies::band_tradeoff(
+      study, lqr.gain, study.problem.x0.dot(lqr.P * study.problem.x0), half_widths);
+
+  const MatrixXd M(study.model.mass()), K(study.model.stiffness());
+  const MatrixXd& Phi = study.modal.shapes;
+  const MatrixXd Phi_inverse =
+      study.modal.modal_mass.cwiseInverse().asDiagonal() * Phi.transpose() * M;
+  const VectorXd modal_damping =
+      2.0 * study.modal.damping_ratios.cwiseProduct(
+                study.modal.frequencies.cwiseProduct(study.modal.modal_mass));
+  const MatrixXd C = Phi_inverse.transpose() * modal_damping.asDiagonal() * Phi_inverse;
+  const Eigen::LLT<MatrixXd> mass_factor(M);
+  const MatrixXd& L = study.nodal_input;
+  const Eigen::Index dofs = M.rows();
+
+  const beamlqr::studies::NodalGains nodal =
+      beamlqr::studies::nodal_gains(lqr.gain, study.modal, study.model.mass());
+  const VectorXd positions = beamlqr::studies::free_dof_node_positions(study.model);
+  const beamlqr::analysis::GainLocality displacement(nodal.displacement, positions, positions);
+  const beamlqr::analysis::GainLocality velocity(nodal.velocity, positions, positions);
+  for (std::size_t i = 0; i < half_widths.size(); ++i) {
+    const beamlqr::studies::NodalGains banded{displacement.banded(half_widths[i]),
+                                              velocity.banded(half_widths[i])};
+    MatrixXd nodal_loop = MatrixXd::Zero(2 * dofs, 2 * dofs);
+    nodal_loop.topRightCorner(dofs, dofs).setIdentity();
+    nodal_loop.bottomLeftCorner(dofs, dofs) = -mass_factor.solve(K + L * banded.displacement);
+    nodal_loop.bottomRightCorner(dofs, dofs) = -mass_factor.solve(C + L * banded.velocity);
+    const MatrixXd modal_loop =
+        study.problem.A -
+        study.problem.B * beamlqr::studies::modal_gain_from_nodal(banded, study.modal);
+    // Both loops in energy scaling, where the eigensolvers' backward error is relative to
+    // omega_max, not omega_max^2 (Eigen's EigenSolver does not balance; unscaled, its
+    // rightmost pole of the 50-element loops was off by up to 3e-3 relative).
+    const double omega_max = study.modal.frequencies.maxCoeff();
+    const RightmostEigenvalue nodal_pole =
+        rightmost_eigenvalue(energy_scaled(nodal_loop, omega_max));
+    const RightmostEigenvalue modal_pole =
+        rightmost_eigenvalue(energy_scaled(modal_loop, omega_max));
+    const double nodal_max_real = nodal_pole.value.real();
+    const double tolerance = nodal_pole.error_bound + modal_pole.error_bound;
+    CAPTURE(half_widths[i], nodal_max_real, results[i].performance.closed_loop_max_real, tolerance);
+    CHECK(std::abs(nodal_max_real - results[i].performance.closed_loop_max_real) <= tolerance);
+    CHECK((nodal_max_real < 0.0) == results[i].performance.stabilizing);
+    // For the mass-normalised modes of the report the bound proves each verdict: the
+    // rightmost pole is off the imaginary axis. (With unit-maximum modes at 50 elements and
+    // k = 32 the pole, Re = -1.8, lies inside its first-order bound of 7.8.)
+    if (normalization == ModeNormalization::MassNormalized) {
+      CHECK(std::abs(nodal_max_real) > tolerance);
+    }
+  }
+  if (normalization == ModeNormalization::MassNormalized) {
+    CHECK_FALSE(results[1].performance.stabilizing);  // k = 1
+  }
+  if (elements == 50 && normalization == ModeNormalization::MassNormalized) {
+    CHECK_FALSE(results[3].performance.stabilizing);  // k = 16
+    CHECK_FALSE(results[4].performance.stabilizing);  // k = 32
+  }
 }
