@@ -13,13 +13,15 @@ folder exists; PNG + SVG go to FIGURES_DIR:
   lqr_distributed_gains   (Figure 4, all eight blocks) heat maps of f_1z ... tau_2theta;
   lqr_point_profiles      (Figure 6) f_1z and f_2z along the beam for each point actuator;
   lqr_collocated_scale    J / J_LQR of the collocated controller against its gain scale;
-  lqr_band_tradeoff       J / J_LQR of the LQR gains truncated to bandwidth k (unstable: x).
+  lqr_band_tradeoff       J / J_LQR of the LQR gains truncated to bandwidth k, and the
+                          rightmost closed-loop pole (unstable: x).
 """
 import math
 import pathlib
 import sys
 
 import matplotlib.pyplot as plt
+from matplotlib.ticker import NullLocator
 import numpy as np
 
 from plot_common import read_columns, read_rows, read_summary, save
@@ -191,25 +193,45 @@ def plot_scale_sweep(data, run, figures):
 
 
 def plot_band_tradeoff(runs, figures):
-    fig, ax = plt.subplots(figsize=(9.5, 4.8), constrained_layout=True)
+    """Top: J(k)/J_LQR of the stable bandwidths. Bottom: the rightmost closed-loop pole,
+    which shows how far each unstable band is from stability (symmetric log scale)."""
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(9.5, 7.4), sharex=True,
+                                      constrained_layout=True)
+    widths = set()
     for run, data in runs:
         table = read_columns(data / "band_tradeoff.csv")
         k = np.array(table["half_width_nodes"])
+        widths.update(int(w) for w in k)
         stable = np.array(table["stabilizing"]) == 1.0
         ratio = np.array(table["J_ratio_to_lqr"])
         x = k + 1  # log axis: plotted at k + 1
         # Unstable bandwidths have no cost (NaN in the CSV): the line breaks there.
-        line, = ax.loglog(x, np.where(stable, ratio, np.nan), "o-", label=run)
+        line, = top.plot(x, np.where(stable, ratio, np.nan), "o-", label=run)
+        pole = np.array(table["closed_loop_max_real"])
+        bottom.plot(x, pole, "-", color=line.get_color(), alpha=0.5)
+        bottom.plot(x[stable], pole[stable], "o", color=line.get_color(), label=f"{run}: stable")
         if (~stable).any():
-            top = np.nanmax(ratio[stable]) if stable.any() else 1.0
-            ax.loglog(x[~stable], np.full((~stable).sum(), 2 * top), "x", color=line.get_color(),
-                      markersize=9, label=f"{run}: unstable")
-    ax.axhline(1.0, color="grey", linestyle=":")
-    ax.set_xlabel("bandwidth k + 1 (nodal gains zeroed beyond k nodes)")
-    ax.set_ylabel("J(k) / J_LQR")
-    ax.set_title("locality / performance trade-off of banded nodal gains")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
+            bottom.plot(x[~stable], pole[~stable], "x", color=line.get_color(), markersize=9,
+                        mew=2, label=f"{run}: unstable")
+    top.set_xscale("log")
+    top.set_yscale("log")
+    top.axhline(1.0, color="grey", linestyle=":")
+    top.set_yticks([1, 2, 5, 10, 20, 50], ["1", "2", "5", "10", "20", "50"])
+    top.set_ylabel("J(k) / J_LQR (stable bands only)")
+    top.set_title("locality / performance trade-off of banded nodal gains")
+    top.grid(True, which="both", alpha=0.3)
+    top.legend(loc="upper right")
+    # Linear within 1e-3 1/s of zero: the decentralized point loop's slowest pole sits at
+    # -2.8e-3 1/s and must not look as if it were on the axis.
+    bottom.set_yscale("symlog", linthresh=1e-3, linscale=0.5)
+    bottom.axhline(0.0, color="black", linewidth=0.8)
+    bottom.set_ylabel("rightmost pole Re λ (1/s)\n> 0: unstable")
+    bottom.set_xlabel("half-width k of the band (nodal gains zeroed beyond k nodes), at k + 1")
+    bottom.grid(True, which="both", alpha=0.3)
+    bottom.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
+    ticks = sorted(widths)
+    bottom.set_xticks([w + 1 for w in ticks], [str(w) for w in ticks])
+    bottom.xaxis.set_minor_locator(NullLocator())
     save(fig, figures, "lqr_band_tradeoff")
 
 
