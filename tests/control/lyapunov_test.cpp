@@ -108,6 +108,14 @@ TEST_CASE("block-diagonal quasi-triangular forms: decoupled solve and its adjoin
   beamlqr::control::solve_quasi_triangular_lyapunov<double>(T, Y);
   MatrixXd reference = kronecker_lyapunov(T, -C);  // T^T Y + Y T = C
   CHECK((Y - reference).norm() <= 256 * static_cast<double>(n) * kEpsilon * reference.norm());
+  // Normal blocks are solved in closed form by complex divisions that divide through by the
+  // larger part first: with T scaled by 2^600 (|lambda|^2 ~ 1e361 would overflow) every
+  // operation is the unscaled one times a power of two, so Y scales by 2^-600 exactly.
+  const double scale = std::ldexp(1.0, 600);
+  MatrixXd Y_scaled = C;
+  beamlqr::control::solve_quasi_triangular_lyapunov<double>(MatrixXd(scale * T), Y_scaled);
+  CHECK(Y_scaled.allFinite());
+  CHECK((scale * Y_scaled - Y).cwiseAbs().maxCoeff() == 0.0);
   MatrixXd Z = C;
   beamlqr::control::solve_quasi_triangular_lyapunov_adjoint<double>(T, Z);
   reference = kronecker_lyapunov(T.transpose(), -C);  // T Z + Z T^T = C

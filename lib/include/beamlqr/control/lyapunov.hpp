@@ -17,11 +17,91 @@
 
 namespace beamlqr::control {
 
+namespace detail {
+
+/// |alpha + i delta|, scaled by the larger part so that it can neither overflow nor underflow.
+template <class Scalar>
+Scalar complex_modulus(Scalar alpha, Scalar delta) {
+  using std::abs;
+  using std::sqrt;
+  const Scalar scale = abs(alpha) > abs(delta) ? abs(alpha) : abs(delta);
+  if (scale == Scalar(0)) return Scalar(0);
+  const Scalar a = alpha / scale, d = delta / scale;
+  return scale * sqrt(a * a + d * d);
+}
+
+/// Overwrites (re, im) by (re + i im) / (alpha + i delta), alpha + i delta != 0, dividing
+/// through by the larger of |alpha|, |delta| first (no overflow or underflow in the square).
+template <class Scalar>
+void divide_complex(Scalar alpha, Scalar delta, Scalar& re, Scalar& im) {
+  using std::abs;
+  const Scalar scale = abs(alpha) > abs(delta) ? abs(alpha) : abs(delta);
+  const Scalar a = alpha / scale, d = delta / scale;
+  const Scalar denominator = (a * a + d * d) * scale;
+  const Scalar quotient_re = (re * a + im * d) / denominator;
+  im = (im * a - re * d) / denominator;
+  re = quotient_re;
+}
+
+/// A diagonal block of a quasi-triangular T that is normal: 1 x 1, or 2 x 2 [a, b; -b, a]
+/// (the eigenvalue block form stable_eigenvectors and dtrevc3 produce).
+template <class Matrix>
+bool is_normal_block(const Matrix& T, Eigen::Index start, Eigen::Index size) {
+  return size == 1 || (T(start, start) == T(start + 1, start + 1) &&
+                       T(start, start + 1) == -T(start + 1, start));
+}
+
+/// T_ii^T Y + Y T_jj = C in place (Y overwrites C, si x sj) for normal blocks, in closed form:
+/// with T = a I + b J, J = [0, 1; -1, 0], and Y = p I + q J + r K + s L (K = diag(1, -1),
+/// L = [0, 1; 1, 0]; J commutes with I, J and anticommutes with K, L), the 2 x 2 equation
+/// splits into (p + i q)(alpha + i (b_j - b_i)) = c_I + i c_J and
+/// (r + i s)(alpha + i (b_i + b_j)) = c_K + i c_L, alpha = a_i + a_j; a 1 x 2 or 2 x 1 pair
+/// into one such division, a 1 x 1 pair into y = c / alpha. The moduli divided by are the
+/// singular values of the pair's (normal) operator: when the smallest is <= singular_pivot,
+/// Y is left as it is and the result is false.
+template <class Matrix, class Block>
+bool solve_normal_block_pair(const Matrix& T, Eigen::Index ri, Eigen::Index si, Eigen::Index cj,
+                             Eigen::Index sj, typename Matrix::Scalar singular_pivot, Block& Y) {
+  using Scalar = typename Matrix::Scalar;
+  const Scalar alpha = T(ri, ri) + T(cj, cj);
+  const Scalar b_i = si == 2 ? T(ri, ri + 1) : Scalar(0);
+  const Scalar b_j = sj == 2 ? T(cj, cj + 1) : Scalar(0);
+  if (si == 1 || sj == 1) {
+    // A row [y1, y2] (T_jj 2 x 2) or a column [y1; y2] (T_ii 2 x 2): y1 + i y2 is divided by
+    // alpha + i b, b that of the 2 x 2 block (0 for a 1 x 1 pair).
+    const Scalar b = si == 2 ? b_i : b_j;
+    if (!(complex_modulus(alpha, b) > singular_pivot)) return false;
+    if (si == 1 && sj == 1) {
+      Y(0, 0) /= alpha;
+      return true;
+    }
+    divide_complex(alpha, b, Y(0, 0), si == 2 ? Y(1, 0) : Y(0, 1));
+    return true;
+  }
+  const Scalar difference = b_j - b_i, sum = b_i + b_j;
+  if (!(complex_modulus(alpha, difference) > singular_pivot) ||
+      !(complex_modulus(alpha, sum) > singular_pivot)) {
+    return false;
+  }
+  Scalar p = (Y(0, 0) + Y(1, 1)) / Scalar(2), q = (Y(0, 1) - Y(1, 0)) / Scalar(2);
+  Scalar r = (Y(0, 0) - Y(1, 1)) / Scalar(2), s = (Y(0, 1) + Y(1, 0)) / Scalar(2);
+  divide_complex(alpha, difference, p, q);
+  divide_complex(alpha, sum, r, s);
+  Y(0, 0) = p + r;
+  Y(1, 1) = p - r;
+  Y(0, 1) = q + s;
+  Y(1, 0) = s - q;
+  return true;
+}
+
+}  // namespace detail
+
 /// Solves T^T Y + Y T = C in place (C is overwritten by Y) for an upper quasi-triangular T
 /// (the real Schur form: 1x1 and 2x2 diagonal blocks, the latter marked by a non-zero
 /// subdiagonal entry). C must be symmetric; Y is then symmetric and only the blocks on and
 /// below the diagonal are solved, the others mirrored. Each diagonal block pair is a
-/// Kronecker system of order <= 4 (Bartels & Stewart 1972).
+/// Kronecker system of order <= 4 (Bartels & Stewart 1972), solved in closed form when both
+/// blocks are normal (detail::solve_normal_block_pair).
 /// @throws beamlqr::NumericalError when a block pair is singular to working precision
 ///         (eigenvalues with lambda_i + lambda_j ~ 0: the equation has no unique solution).
 template <class Scalar>
@@ -65,34 +145,40 @@ void solve_quasi_triangular_lyapunov(const Eigen::Matrix<Scalar, Eigen::Dynamic,
           T.block(0, cj, cj, below).transpose() * C.block(0, cj, cj, sj);
     }
     const Block Tjj = T.block(cj, cj, sj, sj);
+    const bool normal_j = detail::is_normal_block(T, cj, sj);
     for (Eigen::Index bi = bj; bi < blocks; ++bi) {
       const Eigen::Index ri = start(bi), si = start(bi + 1) - ri;
-      // Kronecker system (I (x) T_ii^T + T_jj^T (x) I) vec(Y_ij) = vec(rhs).
-      const Eigen::Index m = si * sj;
-      Kronecker kron = Kronecker::Zero(m, m);
-      for (Eigen::Index q = 0; q < sj; ++q) {
-        for (Eigen::Index p = 0; p < si; ++p) {
-          for (Eigen::Index pp = 0; pp < si; ++pp)
-            kron(q * si + p, q * si + pp) += T(ri + pp, ri + p);
-          for (Eigen::Index qq = 0; qq < sj; ++qq) kron(q * si + p, qq * si + p) += Tjj(qq, q);
-        }
-      }
-      const Eigen::FullPivLU<Kronecker> lu(kron);
-      const Scalar min_pivot = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
-      if (!(min_pivot > singular_pivot)) {
+      const auto require_regular = [&](bool regular) {
+        if (regular) return;
         std::ostringstream message;
         message << "solve_quasi_triangular_lyapunov: singular Lyapunov operator (eigenvalues "
                    "with lambda_i + lambda_j ~ 0 at diagonal blocks "
                 << bi << ", " << bj << ")";
         throw NumericalError(message.str());
+      };
+      Block Yij = C.block(ri, cj, si, sj);
+      if (normal_j && detail::is_normal_block(T, ri, si)) {
+        require_regular(detail::solve_normal_block_pair(T, ri, si, cj, sj, singular_pivot, Yij));
+      } else {
+        // Kronecker system (I (x) T_ii^T + T_jj^T (x) I) vec(Y_ij) = vec(rhs).
+        const Eigen::Index m = si * sj;
+        Kronecker kron = Kronecker::Zero(m, m);
+        for (Eigen::Index q = 0; q < sj; ++q) {
+          for (Eigen::Index p = 0; p < si; ++p) {
+            for (Eigen::Index pp = 0; pp < si; ++pp)
+              kron(q * si + p, q * si + pp) += T(ri + pp, ri + p);
+            for (Eigen::Index qq = 0; qq < sj; ++qq) kron(q * si + p, qq * si + p) += Tjj(qq, q);
+          }
+        }
+        const Eigen::FullPivLU<Kronecker> lu(kron);
+        require_regular(lu.matrixLU().diagonal().cwiseAbs().minCoeff() > singular_pivot);
+        KroneckerVector vec_rhs(m);
+        for (Eigen::Index q = 0; q < sj; ++q)
+          for (Eigen::Index p = 0; p < si; ++p) vec_rhs(q * si + p) = Yij(p, q);
+        const KroneckerVector y = lu.solve(vec_rhs);
+        for (Eigen::Index q = 0; q < sj; ++q)
+          for (Eigen::Index p = 0; p < si; ++p) Yij(p, q) = y(q * si + p);
       }
-      KroneckerVector vec_rhs(m);
-      for (Eigen::Index q = 0; q < sj; ++q)
-        for (Eigen::Index p = 0; p < si; ++p) vec_rhs(q * si + p) = C(ri + p, cj + q);
-      const KroneckerVector y = lu.solve(vec_rhs);
-      Block Yij(si, sj);
-      for (Eigen::Index q = 0; q < sj; ++q)
-        for (Eigen::Index p = 0; p < si; ++p) Yij(p, q) = y(q * si + p);
       C.block(ri, cj, si, sj) = Yij;
       // Rank-si update of the rest of the column block, as contiguous axpys on columns of
       // T^T (a 2 x 2 right factor is too small for a dgemm call to pay).
