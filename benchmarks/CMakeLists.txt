@@ -7,6 +7,9 @@ endfunction()
 
 beamlqr_add_benchmark(bench_spectrum SOURCES spectrum_benchmark.cpp LIBS beamlqr::analytic)
 
+# The quasi-triangular Lyapunov kernel: normal blocks in closed form vs the Kronecker path.
+beamlqr_add_benchmark(bench_lyapunov SOURCES lyapunov_benchmark.cpp LIBS beamlqr::control)
+
 # CARE solvers vs SLICOT (Debian libslicot-dev, optional: without it the SLICOT rows are
 # left out) on the finite element beam.
 beamlqr_add_benchmark(bench_care SOURCES care_benchmark.cpp
