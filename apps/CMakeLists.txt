@@ -6,7 +6,8 @@ add_executable(beamlqr_cli
   kernel_command.cpp
   fem_command.cpp
   lqr_command.cpp
-  locality_command.cpp)
+  locality_command.cpp
+  convergence_command.cpp)
 set_target_properties(beamlqr_cli PROPERTIES OUTPUT_NAME beamlqr)
 target_link_libraries(beamlqr_cli PRIVATE beamlqr::beamlqr CLI11::CLI11
                       nlohmann_json::nlohmann_json beamlqr_warnings)

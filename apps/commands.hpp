@@ -25,4 +25,9 @@ void add_lqr_command(CLI::App& app);
 /// decay and decentralized damping for the paper's, the L2 and the energy cost.
 void add_locality_command(CLI::App& app);
 
+/// `beamlqr convergence [--elements 10,...,320] [--x0 1/2,1/3] [--control-weights ...] --out
+/// DIR`: FEM feedback kernels against the PDE kernels, and the width of the optimal feedback
+/// against the infinite beam's prediction.
+void add_convergence_command(CLI::App& app);
+
 }  // namespace beamlqr::cli

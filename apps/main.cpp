@@ -21,6 +21,7 @@ int run(int argc, char** argv) {
   beamlqr::cli::add_fem_command(app);
   beamlqr::cli::add_lqr_command(app);
   beamlqr::cli::add_locality_command(app);
+  beamlqr::cli::add_convergence_command(app);
 
   try {
     app.parse(argc, argv);

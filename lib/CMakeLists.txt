@@ -39,18 +39,21 @@ beamlqr_add_module(analytic
   SOURCES src/analytic/asymptotic_offset_root.cpp src/analytic/spectrum.cpp src/analytic/modes.cpp
           src/analytic/beam_spectra.cpp
           src/analytic/modal_riccati_gains.cpp src/analytic/green_function.cpp
-          src/analytic/feedback_kernel.cpp
+          src/analytic/feedback_kernel.cpp src/analytic/feedback_kernel_limit.cpp
+          src/analytic/infinite_beam_kernel.cpp
   DEPENDS core
-  PRIVATE_LIBS Boost::headers)
+  PRIVATE_LIBS Boost::headers GSL::gsl)
 
 beamlqr_add_module(analysis
   SOURCES src/analysis/kernel_profile_metrics.cpp src/analysis/gain_locality.cpp
+          src/analysis/kernel_tail.cpp
   DEPENDS core)
 
 beamlqr_add_module(fem
   SOURCES src/fem/beam_parameters.cpp src/fem/boundary_condition.cpp src/fem/hermite_element.cpp
           src/fem/assembly.cpp src/fem/beam_model.cpp src/fem/modal_model.cpp src/fem/loads.cpp
           src/fem/modal_state_space.cpp src/fem/convergence.cpp src/fem/consistent_cost.cpp
+          src/fem/feedback_kernel.cpp
   DEPENDS core)
 
 beamlqr_add_module(control
@@ -70,6 +73,8 @@ beamlqr_add_module(studies
           src/studies/collocated_controller.cpp src/studies/closed_loop_study.cpp
           src/studies/gain_maps.cpp src/studies/lqr_study.cpp src/studies/locality_study.cpp
           src/studies/kernel_study.cpp src/studies/fem_validation_study.cpp
+          src/studies/gauss_legendre.cpp src/studies/kernel_study_support.cpp
+          src/studies/kernel_convergence_study.cpp src/studies/kernel_width_study.cpp
   DEPENDS core analytic fem control sim analysis)
 
 beamlqr_add_module(sim

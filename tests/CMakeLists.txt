@@ -15,8 +15,9 @@ beamlqr_add_test_executable(analytic_tests
   SOURCES analytic/spectrum_test.cpp analytic/modes_test.cpp
           analytic/beam_spectra_test.cpp
           analytic/modal_riccati_gains_test.cpp analytic/green_function_test.cpp
-          analytic/feedback_kernel_test.cpp
-  LIBS beamlqr::analytic Boost::headers)
+          analytic/feedback_kernel_test.cpp analytic/feedback_kernel_limit_test.cpp
+          analytic/infinite_beam_kernel_test.cpp
+  LIBS beamlqr::analytic beamlqr::analysis Boost::headers)
 
 # The fem tests compose fem with analytic (the cross-validation) and control (the consistent
 # cost's modal Riccati equations); fem itself never does.
@@ -24,6 +25,7 @@ beamlqr_add_test_executable(fem_tests
   SOURCES fem/beam_parameters_test.cpp fem/hermite_element_test.cpp fem/beam_model_test.cpp
           fem/modal_model_test.cpp fem/loads_test.cpp fem/modal_state_space_test.cpp
           fem/convergence_test.cpp fem/consistent_cost_test.cpp
+          fem/feedback_kernel_test.cpp
   LIBS beamlqr::fem beamlqr::analytic beamlqr::control Boost::headers)
 
 beamlqr_add_test_executable(io_tests
@@ -65,7 +67,7 @@ beamlqr_add_test_executable(sim_tests
 if(BEAMLQR_BUILD_APPS)
   beamlqr_add_test_executable(cli_tests
     SOURCES cli/roots_cli_test.cpp cli/kernel_cli_test.cpp cli/fem_cli_test.cpp
-            cli/lqr_cli_test.cpp
+            cli/lqr_cli_test.cpp cli/convergence_cli_test.cpp
     LIBS beamlqr::io nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE
     BEAMLQR_CLI_PATH="$<TARGET_FILE:beamlqr_cli>")

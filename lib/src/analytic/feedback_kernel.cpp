@@ -15,10 +15,18 @@ struct SplitWeight {
   double regular;
 };
 
+// The weights of the state and control terms, alpha = q_pos / (c gamma^(0 or 1)) = 1 / c on
+// the position and beta = 1 / c on the velocity (modal_riccati_gains with R = c).
+struct CostScales {
+  double alpha;
+  double beta;
+};
+
 // w_n and r_n = w_n - w_inf of one mode. Each difference is rewritten as a quotient
 // (sqrt(1 + e) - 1 = e / (sqrt(1 + e) + 1)), so r_n keeps full relative accuracy even when it
 // is 1e-26 (gamma ~ 1e26 at n = 10^6).
-SplitWeight split_weight(FeedbackKernel kernel, CostWeighting cost, double gamma) {
+SplitWeight split_weight(FeedbackKernel kernel, CostWeighting cost, double control_weight,
+                         double gamma) {
   const double inverse_gamma = 1.0 / gamma;
   switch (kernel) {
     case FeedbackKernel::Paper: {
@@ -31,29 +39,34 @@ SplitWeight split_weight(FeedbackKernel kernel, CostWeighting cost, double gamma
     case FeedbackKernel::Position:
       break;
   }
-  const ModalRiccatiGains gains = modal_riccati_gains(gamma, cost);
+  const ModalRiccatiGains gains = modal_riccati_gains(gamma, cost, control_weight);
+  const CostScales w{1.0 / control_weight, 1.0 / control_weight};
   if (cost == CostWeighting::State) {
-    // w_inf = 1 for the velocity gain, 0 for the position gain.
+    // w_inf = sqrt(beta) for the velocity gain, 0 for the position gain:
+    // p22 - sqrt(beta) = 2 p12 / (p22 + sqrt(beta)).
     if (kernel == FeedbackKernel::Position) return {gains.p12, gains.p12};
-    return {gains.p22, 2.0 * gains.p12 / (gains.p22 + 1.0)};
+    return {gains.p22, 2.0 * gains.p12 / (gains.p22 + std::sqrt(w.beta))};
   }
-  // Energy: p12 = 1 / (1 + s) with s = sqrt(1 + 1/gamma), so
-  // p12 - 1/2 = (1 - s) / (2 (1 + s)) = -(1/gamma) / (2 (1 + s)^2), and
-  // p22 - sqrt 2 = (1 + 2 p12 - 2) / (p22 + sqrt 2) = 2 (p12 - 1/2) / (p22 + sqrt 2).
-  const double s = std::sqrt(1.0 + inverse_gamma);
-  const double p12_minus_half = -inverse_gamma / (2.0 * (1.0 + s) * (1.0 + s));
+  // Energy: p12 = alpha / (1 + s) with s = sqrt(1 + alpha/gamma), so
+  // p12 - alpha/2 = -alpha (alpha/gamma) / (2 (1 + s)^2), and
+  // p22 - sqrt(alpha + beta) = 2 (p12 - alpha/2) / (p22 + sqrt(alpha + beta)).
+  const double ratio = w.alpha * inverse_gamma;
+  const double s = std::sqrt(1.0 + ratio);
+  const double p12_minus_half = -w.alpha * ratio / (2.0 * (1.0 + s) * (1.0 + s));
   if (kernel == FeedbackKernel::Position) return {gains.p12, p12_minus_half};
-  return {gains.p22, 2.0 * p12_minus_half / (gains.p22 + std::sqrt(2.0))};
+  return {gains.p22, 2.0 * p12_minus_half / (gains.p22 + std::sqrt(w.alpha + w.beta))};
 }
 
-double delta_weight(FeedbackKernel kernel, CostWeighting cost) {
+double delta_weight(FeedbackKernel kernel, CostWeighting cost, double control_weight) {
+  const double alpha = 1.0 / control_weight;
+  const double beta = 1.0 / control_weight;
   switch (kernel) {
     case FeedbackKernel::Paper:
       return 1.0;
     case FeedbackKernel::Velocity:
-      return cost == CostWeighting::State ? 1.0 : std::sqrt(2.0);
+      return cost == CostWeighting::State ? std::sqrt(beta) : std::sqrt(alpha + beta);
     case FeedbackKernel::Position:
-      return cost == CostWeighting::State ? 0.0 : 0.5;
+      return cost == CostWeighting::State ? 0.0 : alpha / 2.0;
     case FeedbackKernel::Green:
       break;
   }
@@ -61,12 +74,18 @@ double delta_weight(FeedbackKernel kernel, CostWeighting cost) {
 }
 
 // lim gamma r_n (series in 1/gamma of the regular weights above): 1/2 for the paper's
-// sqrt(1 + 1/gamma) - 1 and for both gains of the state cost (p12 ~ 1/(2 gamma),
-// p22 - 1 ~ p12); -1/8 and -1/(8 sqrt 2) for p12 - 1/2 and p22 - sqrt 2 of the energy cost.
-double green_coefficient(FeedbackKernel kernel, CostWeighting cost) {
+// sqrt(1 + 1/gamma) - 1; alpha/2 and alpha/(2 sqrt(beta)) for p12 and p22 - sqrt(beta) of the
+// state cost; -alpha^2/8 and -alpha^2/(8 sqrt(alpha + beta)) for p12 - alpha/2 and
+// p22 - sqrt(alpha + beta) of the energy cost.
+double green_coefficient(FeedbackKernel kernel, CostWeighting cost, double control_weight) {
   if (kernel == FeedbackKernel::Green) return 1.0;
-  if (kernel == FeedbackKernel::Paper || cost == CostWeighting::State) return 0.5;
-  return kernel == FeedbackKernel::Position ? -0.125 : -1.0 / (8.0 * std::sqrt(2.0));
+  if (kernel == FeedbackKernel::Paper) return 0.5;
+  const double alpha = 1.0 / control_weight;
+  const double beta = 1.0 / control_weight;
+  if (cost == CostWeighting::State)
+    return kernel == FeedbackKernel::Position ? alpha / 2.0 : alpha / (2.0 * std::sqrt(beta));
+  const double energy = -alpha * alpha / 8.0;
+  return kernel == FeedbackKernel::Position ? energy : energy / std::sqrt(alpha + beta);
 }
 
 }  // namespace
@@ -86,18 +105,21 @@ const char* to_string(FeedbackKernel kernel) noexcept {
 }
 
 ModalKernelWeights feedback_kernel_weights(FeedbackKernel kernel, int ntr, CostWeighting cost,
-                                           ModeNormalization normalization) {
+                                           ModeNormalization normalization, double control_weight) {
   require(ntr >= 1, "feedback_kernel_weights: ntr must be >= 1, got " + std::to_string(ntr));
+  require(std::isfinite(control_weight) && control_weight > 0.0,
+          "feedback_kernel_weights: the control weight c must be finite and positive, got " +
+              std::to_string(control_weight));
   ModalKernelWeights result;
-  result.delta_weight = delta_weight(kernel, cost);
-  result.green_coefficient = green_coefficient(kernel, cost);
+  result.delta_weight = delta_weight(kernel, cost, control_weight);
+  result.green_coefficient = green_coefficient(kernel, cost, control_weight);
   result.weights.resize(ntr);
   result.regular_weights.resize(ntr);
   const std::vector<double> roots = clamped_clamped_roots(ntr);
   for (int i = 0; i < ntr; ++i) {
     const double k2 = roots[i] * roots[i];
     const double gamma = k2 * k2;
-    const SplitWeight split = split_weight(kernel, cost, gamma);
+    const SplitWeight split = split_weight(kernel, cost, control_weight, gamma);
     // Paper normalisation: ||h_n||^2 = 1 / (1 + 1/gamma), and the kernel weight is w_n/||h_n||^2.
     const double scale = normalization == ModeNormalization::Paper ? 1.0 + 1.0 / gamma : 1.0;
     result.weights(i) = split.full * scale;

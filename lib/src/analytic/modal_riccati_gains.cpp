@@ -33,14 +33,24 @@ const char* to_string(CostWeighting cost) noexcept {
 // observable, so this stabilizing solution is the unique positive definite one.
 // p12 = sqrt(gamma^2 + q_pos) - gamma is evaluated as q_pos / (sqrt(gamma^2 + q_pos) + gamma),
 // which does not cancel, with hypot so that gamma^2 never overflows.
-ModalRiccatiGains modal_riccati_gains(double gamma, CostWeighting cost) {
+// With R = c the entries of the (1,1) and (2,2) equations are divided by c:
+// p12 = (q_pos / c) / (sqrt(gamma^2 + q_pos / c) + gamma), p22 = sqrt(1 / c + 2 p12).
+ModalRiccatiGains modal_riccati_gains(double gamma, CostWeighting cost, double control_weight) {
   require_modal_stiffness(gamma, "modal_riccati_gains");
-  const double q_pos = cost == CostWeighting::State ? 1.0 : gamma;
+  require(std::isfinite(control_weight) && control_weight > 0.0,
+          "modal_riccati_gains: the control weight c must be finite and positive, got " +
+              std::to_string(control_weight));
+  const double q_pos = (cost == CostWeighting::State ? 1.0 : gamma) / control_weight;
+  const double q_vel = 1.0 / control_weight;
   ModalRiccatiGains gains;
   gains.p12 = q_pos / (std::hypot(gamma, std::sqrt(q_pos)) + gamma);
-  gains.p22 = std::sqrt(1.0 + 2.0 * gains.p12);
+  gains.p22 = std::sqrt(q_vel + 2.0 * gains.p12);
   gains.p11 = gains.p22 * (gamma + gains.p12);
   return gains;
+}
+
+ModalRiccatiGains modal_riccati_gains(double gamma, CostWeighting cost) {
+  return modal_riccati_gains(gamma, cost, 1.0);
 }
 
 double paper_velocity_gain(double gamma) {

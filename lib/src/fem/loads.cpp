@@ -97,4 +97,16 @@ Eigen::VectorXd interpolate_deflection(const BeamModel& model,
   return deflection;
 }
 
+Eigen::MatrixXd deflection_basis_matrix(const BeamModel& model,
+                                        const std::vector<double>& positions_m) {
+  // Built by columns (contiguous), one per position, then transposed.
+  Eigen::MatrixXd columns =
+      Eigen::MatrixXd::Zero(model.free_dofs(), static_cast<Eigen::Index>(positions_m.size()));
+  for (std::size_t i = 0; i < positions_m.size(); ++i) {
+    require_on_beam(model, positions_m[i], "deflection_basis_matrix");
+    add_deflection_row(model, positions_m[i], columns.col(static_cast<Eigen::Index>(i)));
+  }
+  return columns.transpose();
+}
+
 }  // namespace beamlqr::fem

@@ -26,9 +26,9 @@ enum class FeedbackKernel {
 
 /// The modal weights of one kernel, split as w_n = w_inf + r_n: the distributional delta part
 /// w_inf = lim w_n (beta_inf = 1 for Paper; 1 | sqrt 2 for Velocity and 0 | 1/2 for Position
-/// with State | Energy cost; 0 for Green) and the regular part r_n = w_n - w_inf = O(1/gamma_n),
-/// evaluated without cancellation. The truncated kernel is w_inf D_N + K_reg,N with the
-/// truncated delta D_N = sum_{n <= N} h^_n h^_n and K_reg,N = sum_{n <= N} r_n h^_n h^_n, which
+/// with State | Energy cost and c = 1; 0 for Green) and the regular part r_n = w_n - w_inf =
+/// O(1/gamma_n), evaluated without cancellation. The truncated kernel is w_inf D_N + K_reg,N with
+/// the truncated delta D_N = sum_{n <= N} h^_n h^_n and K_reg,N = sum_{n <= N} r_n h^_n h^_n, which
 /// converges uniformly.
 struct ModalKernelWeights {
   double delta_weight = 0.0;        ///< w_inf: the kernel is w_inf delta(x - xi) + K_reg
@@ -41,11 +41,13 @@ struct ModalKernelWeights {
 /// for UnitL2 the w_n above; for Paper w_n / ||h_n||^2 (so that Paper weights with the
 /// Paper normalisation are alpha_n of eq. 27 and give eq. 30 as written); regular_weights are
 /// scaled likewise, delta_weight is not.
-/// `cost` matters for Velocity and Position only.
-/// @throws std::invalid_argument if ntr < 1.
+/// `cost` and `control_weight` c (the cost's u^2 term is c u^2, modal_riccati_gains) matter
+/// for Velocity and Position only; with alpha = beta = 1/c the delta weights are sqrt(beta)
+/// and 0 (State), sqrt(alpha + beta) and alpha/2 (Energy).
+/// @throws std::invalid_argument if ntr < 1 or c is not finite and positive.
 [[nodiscard]] ModalKernelWeights feedback_kernel_weights(
     FeedbackKernel kernel, int ntr, CostWeighting cost = CostWeighting::State,
-    ModeNormalization normalization = ModeNormalization::UnitL2);
+    ModeNormalization normalization = ModeNormalization::UnitL2, double control_weight = 1.0);
 
 /// Mode table T(i, n - 1) = h_n(points_i), n = 1..ntr, with the stable modes of modes.hpp
 /// (accurate for n up to 10^6).

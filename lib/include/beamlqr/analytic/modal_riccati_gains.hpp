@@ -34,6 +34,15 @@ struct ModalRiccatiGains {
 [[nodiscard]] ModalRiccatiGains modal_riccati_gains(double gamma,
                                                     CostWeighting cost = CostWeighting::State);
 
+/// The same mode with the control weighted by c: R = c. Its ARE solution is c times that of
+/// Q / c with R = 1, whose entries are returned, so that the optimal feedback is still
+/// u = -(p12 q + p22 q'): p12 = q_pos / (c (hypot(gamma, sqrt(q_pos / c)) + gamma)) and
+/// p22 = sqrt(1 / c + 2 p12). The position gain depends on c through q_pos / c = 1 / c
+/// (State) only, so its kernel's length scale is c^(1/8) (infinite_beam_kernel.hpp).
+/// @throws std::invalid_argument unless gamma and c are finite and positive.
+[[nodiscard]] ModalRiccatiGains modal_riccati_gains(double gamma, CostWeighting cost,
+                                                    double control_weight);
+
 /// The paper's velocity gain beta_n = 1 / ||h_n|| = sqrt(1 + k_n^4) / k_n^2 (paper eq. 26),
 /// evaluated as sqrt(1 + 1/gamma) with gamma = k_n^4. It is the weight of the kernel in the
 /// unit-norm modes, sum beta_n h^_n(x) h^_n(xi); beta_n -> beta_inf = 1.

@@ -31,4 +31,11 @@ namespace beamlqr::fem {
                                                      const Eigen::Ref<const Eigen::VectorXd>& dofs,
                                                      const std::vector<double>& positions_m);
 
+/// The Hermite basis on the free DOFs at `positions_m` (positions x free DOFs): row i holds
+/// psi_j(x_i), so that w(x_i) = row_i . dofs. The supported ends are allowed (their rows
+/// vanish where the support holds w).
+/// @throws std::invalid_argument if a position is not finite or is outside [0, L].
+[[nodiscard]] Eigen::MatrixXd deflection_basis_matrix(const BeamModel& model,
+                                                      const std::vector<double>& positions_m);
+
 }  // namespace beamlqr::fem

@@ -1,0 +1,44 @@
+#include "kernel_study_support.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <sstream>
+
+namespace beamlqr::studies::detail {
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+std::string exact_text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+std::vector<double> grid_with_point(int count, double x0) {
+  std::vector<double> points;
+  for (int i = 0; i < count; ++i) points.push_back(static_cast<double>(i) / (count - 1));
+  if (std::find(points.begin(), points.end(), x0) == points.end()) {
+    points.push_back(x0);
+    std::sort(points.begin(), points.end());
+  }
+  return points;
+}
+
+Eigen::VectorXd as_vector(const std::vector<double>& values) {
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,
+                                               const fem::FieldCostWeights& weights) {
+  const fem::NodalCost nodal = fem::consistent_cost(model, cost, weights);
+  control::StructuralSystem system;
+  system.mass = Eigen::MatrixXd(model.mass());
+  system.stiffness = Eigen::MatrixXd(model.stiffness());
+  system.input = fem::control_field_input_matrix(model);
+  return control::structural_lqr(
+      system, {Eigen::MatrixXd(nodal.displacement), Eigen::MatrixXd(nodal.velocity),
+               Eigen::MatrixXd(nodal.control)});
+}
+
+}  // namespace beamlqr::studies::detail

@@ -1,0 +1,32 @@
+#pragma once
+// What the kernel convergence and width studies share: grids, timing, and the FEM LQR of a
+// control field with a consistent cost.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "beamlqr/control/structural_lqr.hpp"
+#include "beamlqr/fem/beam_model.hpp"
+#include "beamlqr/fem/consistent_cost.hpp"
+
+namespace beamlqr::studies::detail {
+
+/// Process CPU time, seconds.
+double cpu_seconds();
+
+/// `value` with 17 significant digits, for messages.
+std::string exact_text(double value);
+
+/// i / (count - 1), i = 0..count-1, with x0 inserted (ascending) when it is not one of them.
+std::vector<double> grid_with_point(int count, double x0);
+
+Eigen::VectorXd as_vector(const std::vector<double>& values);
+
+/// The LQR of M q'' + K q = M u for a control field u with the consistent `cost`
+/// (fem/consistent_cost.hpp): decoupled in the FEM modes, so control::structural_lqr takes its
+/// closed form.
+control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,
+                                               const fem::FieldCostWeights& weights);
+
+}  // namespace beamlqr::studies::detail
