@@ -56,7 +56,7 @@ beamlqr_add_test_executable(studies_tests
   SOURCES studies/nodal_gains_test.cpp studies/collocated_controller_test.cpp
           studies/closed_loop_study_test.cpp studies/lqr_study_test.cpp
           studies/locality_study_test.cpp studies/kernel_study_test.cpp
-          studies/fem_validation_study_test.cpp
+          studies/fem_validation_study_test.cpp studies/kernel_convergence_study_test.cpp
   LIBS beamlqr::studies beamlqr::analytic Boost::headers)
 
 beamlqr_add_test_executable(sim_tests

@@ -253,6 +253,79 @@ def locality_split_table(elements_text="50"):
                   "only F₂ banded"], body)
 
 
+# ---------------------------------------------------------------- FEM kernels against the PDE
+def x0_text(x0):
+    return "1/3" if abs(x0 - 1 / 3) < 1e-12 else f"{x0:g}"
+
+
+def order_text(value):
+    return "–" if value is None else f"{value:.2f}"
+
+
+def convergence_table():
+    """Per cost, kernel and x0: the largest error of the FEM kernel's regular part against
+    the untruncated PDE kernel on every mesh (* = below the rounding level, not fitted), the
+    fitted orders in h, and where the error sits."""
+    study = summary("convergence")["convergence"]
+    meshes = study["elements"]
+    body = []
+    for s in study["series"]:
+        cells = [fmt(p["max_error"], 2) + ("" if p["in_fit"] else "*") for p in s["samples"]]
+        offsets = [abs(p["max_error_offset_h"]) for p in s["samples"] if p["in_fit"]]
+        body.append([s["cost"], s["kernel"], x0_text(s["x0"]), fmt(s["reference_scale"], 3)]
+                    + cells
+                    + [order_text(s["max_error_order"]), order_text(s["l2_error_order"]),
+                       fmt(max(offsets), 2) if offsets else "–"])
+    return table(["cost", "kernel", "x₀", "max |K_reg|"]
+                 + [f"N_e = {n}" for n in meshes]
+                 + ["order (max)", "order (L²)", "max |ξ*−x₀|/h"], body)
+
+
+def delta_weight_table():
+    """The fitted delta weight w_h = tr(CK)/tr(DK) against the symbol's w_inf."""
+    study = summary("convergence")["convergence"]
+    body = []
+    for s in study["series"]:
+        if s["x0"] != 0.5:
+            continue
+        p = s["samples"]
+        body.append([s["cost"], s["kernel"], fmt(s["delta_weight"], 6), fmt(p[0]["fitted_delta_weight"], 10),
+                     fmt(p[-1]["fitted_delta_weight"], 14), fmt(p[-1]["delta_weight_error"], 2),
+                     order_text(s["delta_weight_order"])])
+    return table(["cost", "kernel", "w_∞ (symbol)", f"w_h, N_e = {study['elements'][0]}",
+                  f"w_h, N_e = {study['elements'][-1]}", "|w_h − w_∞|", "order"], body)
+
+
+def width_table():
+    """The position kernel of the L2 cost with control weight c at x0 = 1/2: the infinite
+    beam's prediction against the clamped beam (PDE and FEM)."""
+    body = []
+    for r in rows("convergence", "kernel_width.csv"):
+        def cell(key, digits=4):
+            value = float(r[key])
+            return fmt(value, digits) if math.isfinite(value) else "–"
+        body.append([fmt(r["control_weight"], 2), cell("lambda", 4),
+                     cell("predicted_fwhm"), cell("analytic_fwhm"), cell("fem_fwhm"),
+                     cell("predicted_decay_rate"), cell("analytic_decay_rate"),
+                     cell("fem_decay_rate"), cell("predicted_wavenumber"),
+                     cell("analytic_wavenumber"), cell("fem_wavenumber")])
+    return table(["c", "λL = c^(−1/8)", "FWHM: infinite beam", "PDE", "FEM", "α: λ sin(π/8)",
+                  "PDE", "FEM", "β: λ cos(π/8)", "PDE", "FEM"], body)
+
+
+def section_convergence_seconds():
+    """CPU seconds of the convergence and width runs, and the part the structural LQR takes."""
+    full = summary("convergence")
+    conv, width = full["convergence"], full["width"]
+    lqr = sum(t["lqr_seconds"] for t in conv["timings"])
+    kernels = sum(t["kernel_seconds"] for t in conv["timings"])
+    total = lqr + kernels + conv["analytic_seconds"] + width["analytic_seconds"] + width["fem_seconds"]
+    return (f"{total:.0f} s of CPU time ({lqr:.1f} s in the structural LQRs of the refinement, "
+            f"{width['fem_seconds']:.1f} s in the {len(width['samples'])} FEM LQRs of the width "
+            f"sweep on {width['fem_elements']} elements, {conv['analytic_seconds'] + width['analytic_seconds']:.1f} s in the "
+            f"analytic kernels, {kernels:.1f} s in evaluating the FEM kernels)")
+
+
 # ---------------------------------------------------------------- Riccati benchmark (issue 5)
 def load_benchmark(*paths):
     """{(method, scenario, elements): benchmark entry} from Google-Benchmark-shaped JSON files

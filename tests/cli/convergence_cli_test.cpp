@@ -12,7 +12,7 @@ using namespace beamlqr::test;
 
 TEST_CASE("beamlqr convergence writes errors, profiles, the width sweep and the summary", "[cli]") {
   const SuccessfulRun run("convergence",
-                          "convergence --elements 4,8 --x0 1/2 --costs l2 --ntr 60 "
+                          "convergence --elements 4,8 --x0 1/3 --costs l2 --ntr 60 "
                           "--control-weights 1e-8,1 --width-elements 16 --width-grid 401");
   CHECK(run.result.err.empty());
   CHECK(run.summary["study"] == "convergence");

@@ -72,13 +72,14 @@ ErrorQuadrature error_quadrature(int elements, double x0, int order) {
   return q;
 }
 
-// The orders of error ~ C h^p over the samples marked in_fit; NaN with fewer than two.
+// The order p of error ~ C h^p over the samples marked in_fit (every sample when
+// `all_samples`); NaN with fewer than two.
 double fitted_order(const std::vector<KernelErrorSample>& samples,
-                    double KernelErrorSample::*error) {
+                    double KernelErrorSample::*error, bool all_samples = false) {
   std::vector<double> lengths;
   std::vector<double> errors;
   for (const KernelErrorSample& s : samples)
-    if (s.in_fit && s.*error > 0.0) {
+    if ((all_samples || s.in_fit) && s.*error > 0.0) {
       lengths.push_back(s.element_length);
       errors.push_back(s.*error);
     }
@@ -271,7 +272,7 @@ KernelConvergenceResult run_kernel_convergence_study(const KernelConvergenceSpec
     series.max_error_order = fitted_order(series.samples, &KernelErrorSample::max_error);
     series.l2_error_order = fitted_order(series.samples, &KernelErrorSample::l2_error);
     series.delta_weight_order =
-        fitted_order(series.samples, &KernelErrorSample::delta_weight_error);
+        fitted_order(series.samples, &KernelErrorSample::delta_weight_error, true);
   }
   return result;
 }

@@ -33,32 +33,44 @@ def x0_label(x0):
 
 
 def profiles_figure(data, figures, summary):
+    """Per cost: the regular parts over the analytic limit (left) and |FEM - PDE| (right)."""
     rows = read_rows(data / "kernel_profiles.csv")
     meshes = summary["convergence"]["elements"][:3]
     costs = list(dict.fromkeys(r["cost"] for r in rows))
     x0s = sorted({float(r["x0"]) for r in rows})
     x0 = min(x0s, key=lambda v: abs(v - 1 / 3))
-    fig, axes = plt.subplots(len(costs), 2, figsize=(11, 3.6 * len(costs)), squeeze=False,
+    fig, axes = plt.subplots(len(costs), 2, figsize=(12, 3.9 * len(costs)), squeeze=False,
                              constrained_layout=True)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, cost in enumerate(costs):
-        for j, kernel in enumerate(("position", "velocity")):
-            ax = axes[i][j]
+        left, right = axes[i]
+        for kernel, style in (("position", "-"), ("velocity", "--")):
             mine = [r for r in rows if r["cost"] == cost and r["kernel"] == kernel
                     and float(r["x0"]) == x0]
             xi = [float(r["xi"]) for r in mine]
-            ax.plot(xi, [float(r["analytic"]) for r in mine], color="black", linewidth=2.2,
-                    label=r"PDE, $N_{tr} \to \infty$")
+            exact = [float(r["analytic"]) for r in mine]
+            left.plot(xi, exact, color="black", linewidth=2.4, linestyle=style,
+                      label=f"PDE {kernel}, $N_{{tr}} \\to \\infty$")
             for m, elements in enumerate(meshes):
-                ax.plot(xi, [float(r[f"fem_{elements}"]) for r in mine], linestyle="--",
-                        linewidth=1.2, label=f"FEM, $N_e$ = {elements}")
+                fem = [float(r[f"fem_{elements}"]) for r in mine]
+                if kernel == "position":
+                    left.plot(xi, fem, color=colors[m], linewidth=1.0, linestyle=":",
+                              label=f"FEM, $N_e$ = {elements}")
+                error = [max(abs(f - e), 1e-18) for f, e in zip(fem, exact)]
+                right.semilogy(xi, error, color=colors[m], linestyle=style, linewidth=1.0,
+                               label=f"{kernel}, $N_e$ = {elements}")
+        for ax in (left, right):
             ax.axvline(x0, color="grey", linewidth=0.6, linestyle=":")
-            ax.set_title(f"{COSTS.get(cost, cost)}: regular part of the {kernel} kernel, "
-                         f"$x_0$ = {x0_label(x0)}")
             ax.set_xlabel(r"$\xi$ (normalised length)")
-            ax.set_ylabel(r"$K_{reg}(x_0, \xi)$ (normalised)")
             ax.grid(alpha=0.3)
-            if i == 0 and j == 0:
-                ax.legend()
+        left.set_title(f"{COSTS.get(cost, cost)}: regular parts of $K_p$ (solid) and $K_v$ "
+                       f"(dashed), $x_0$ = {x0_label(x0)}")
+        left.set_ylabel(r"$K_{reg}(x_0, \xi)$ (normalised)")
+        right.set_title(f"{COSTS.get(cost, cost)}: $|K_{{reg,h}} - K_{{reg}}|$, largest in the "
+                        "element holding $x_0$")
+        right.set_ylabel("absolute error (normalised)")
+        left.legend(fontsize=8)
+        right.legend(fontsize=7.5, ncol=2)
     save(fig, figures, "convergence_profiles")
 
 
@@ -77,7 +89,7 @@ def errors_figure(data, figures, summary):
         label = (f"{s['cost']}, {s['kernel']}, $x_0$ = {x0_label(s['x0'])}{slope}")
         left.loglog(n, [p["max_error"] for p in s["samples"]], marker=markers[s["kernel"]],
                     linestyle=styles[s["cost"]], color=color, markersize=4, label=label)
-        if s["kernel"] == "velocity" or s["cost"] == "energy":
+        if s["x0"] == 0.5 and (s["kernel"] == "velocity" or s["cost"] == "energy"):
             d = s["delta_weight_order"]
             right.loglog(n, [p["delta_weight_error"] for p in s["samples"]],
                          marker=markers[s["kernel"]], linestyle=styles[s["cost"]], markersize=4,

@@ -74,6 +74,7 @@ struct KernelConvergenceSeries {
   std::vector<KernelErrorSample> samples;  ///< in the order of spec.elements
   double max_error_order = 0.0;  ///< fem::fitted_convergence_order of max_error (NaN: < 2 in fit)
   double l2_error_order = 0.0;
+  /// Over every mesh: the fitted weight's error, O(h^4), stays far above its rounding.
   double delta_weight_order = 0.0;
   Eigen::VectorXd profile_points;     ///< the uniform profile grid with x0 inserted
   Eigen::VectorXd reference_profile;  ///< K_reg(x0, profile points)
