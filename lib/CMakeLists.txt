@@ -53,7 +53,7 @@ beamlqr_add_module(fem
   SOURCES src/fem/beam_parameters.cpp src/fem/boundary_condition.cpp src/fem/hermite_element.cpp
           src/fem/assembly.cpp src/fem/beam_model.cpp src/fem/modal_model.cpp src/fem/loads.cpp
           src/fem/modal_state_space.cpp src/fem/convergence.cpp src/fem/consistent_cost.cpp
-          src/fem/feedback_kernel.cpp
+          src/fem/feedback_kernel.cpp src/fem/stiffness_factor.cpp
   DEPENDS core)
 
 beamlqr_add_module(control

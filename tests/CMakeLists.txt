@@ -25,7 +25,7 @@ beamlqr_add_test_executable(fem_tests
   SOURCES fem/beam_parameters_test.cpp fem/hermite_element_test.cpp fem/beam_model_test.cpp
           fem/modal_model_test.cpp fem/loads_test.cpp fem/modal_state_space_test.cpp
           fem/convergence_test.cpp fem/consistent_cost_test.cpp
-          fem/feedback_kernel_test.cpp
+          fem/feedback_kernel_test.cpp fem/stiffness_factor_test.cpp
   LIBS beamlqr::fem beamlqr::analytic beamlqr::control Boost::headers)
 
 beamlqr_add_test_executable(io_tests

@@ -11,6 +11,8 @@
 
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/loads.hpp"
+#include "beamlqr/fem/modal_model.hpp"
+#include "beamlqr/fem/stiffness_factor.hpp"
 
 namespace {
 
@@ -479,4 +481,41 @@ TEST_CASE("structural_lqr throws NumericalError without a stabilizing solution",
   rigid.cost.control = MatrixXd::Identity(1, 1);
   CHECK_THROWS_WITH(structural_lqr(rigid.system, rigid.cost),
                     Contains("mode 1 has zero frequency"));
+}
+
+TEST_CASE("a stiffness factor gives the low frequencies to eps omega_max / omega", "[control]") {
+  // 160 elements: omega_max / omega_1 ~ 2e5. The eigensolver on L^-1 K L^-T leaves omega_1^2
+  // a relative error ~ eps (omega_max / omega_1)^2 ~ 1e-5; the SVD of B L^-T
+  // eps omega_max / omega_1 ~ 1e-11. The reference is fem::compute_modal_model, which factors
+  // K (its low frequencies are relatively accurate).
+  beamlqr::fem::BeamParameters parameters;
+  parameters.elements = 160;
+  const beamlqr::fem::BeamModel model(parameters);
+  Problem problem = consistent_beam(160);
+  const StructuralLqrResult plain = structural_lqr(problem.system, problem.cost);
+  problem.system.stiffness_factor = MatrixXd(beamlqr::fem::stiffness_factor(model));
+  const StructuralLqrResult factored = structural_lqr(problem.system, problem.cost);
+  const VectorXd reference = beamlqr::fem::compute_modal_model(model).frequencies;
+  const double ratio = factored.frequencies.maxCoeff() / factored.frequencies(0);
+  const auto n = static_cast<double>(model.free_dofs());
+  for (Eigen::Index i = 0; i < 5; ++i) {
+    CAPTURE(i);
+    const double error = std::abs(factored.frequencies(i) / reference(i) - 1);
+    // Backward error of the SVD, a few n eps sigma_max, relative to omega_i.
+    CHECK(error <= n * kEpsilon * ratio);
+  }
+  // Same closed form, same poles and residual quality; the gains agree to the plain path's
+  // own low-mode error.
+  CHECK(factored.closed_form);
+  CHECK(factored.care.relative_residual <= 16 * n * kEpsilon);
+  const double gain_difference = (factored.displacement_gain - plain.displacement_gain).norm() /
+                                 plain.displacement_gain.norm();
+  CHECK(gain_difference <= kEpsilon * ratio * ratio);
+
+  // A factor that does not factor K, or of the wrong size, is refused.
+  problem.system.stiffness_factor *= 1.001;
+  CHECK_THROWS_WITH(structural_lqr(problem.system, problem.cost), Contains("does not factor K"));
+  problem.system.stiffness_factor = MatrixXd::Ones(3, 2);
+  CHECK_THROWS_WITH(structural_lqr(problem.system, problem.cost),
+                    Contains("stiffness factor B must have"));
 }

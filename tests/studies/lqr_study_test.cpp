@@ -204,8 +204,8 @@ TEST_CASE("Field costs: the study's modal LQR and the structural LQR on M, C, K 
   system.stiffness = MatrixXd(study.model.stiffness());
   system.modal_damping_ratio = setup.parameters.damping_ratio;
   system.input = study.nodal_input;
-  beamlqr::control::StructuralCost structural_cost{MatrixXd(cost.displacement),
-                                                   MatrixXd(cost.velocity), study.problem.R};
+  beamlqr::control::StructuralCost structural_cost{
+      MatrixXd(cost.displacement), MatrixXd(cost.velocity), study.problem.R, MatrixXd()};
   const beamlqr::control::StructuralLqrResult structural =
       beamlqr::control::structural_lqr(system, structural_cost);
   CAPTURE(beamlqr::studies::to_string(layout), beamlqr::fem::to_string(kind));

@@ -1,6 +1,7 @@
 #include "beamlqr/control/structural_lqr.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -60,9 +61,12 @@ struct ModalBasis {
 // is then absolute in omega^2, but Phi is M-orthonormal to round-off; factoring K instead
 // (fem::compute_modal_model) keeps the low omega_i relatively accurate but loses the
 // M-orthogonality of the top modes by eps omega_max^2 / omega_1^2, which the decoupling and
-// the nodal residual cannot afford. By Sylvester's law of inertia the omega^2 have the
-// signs of K's eigenvalues, so K >= 0 is checked here.
-ModalBasis modal_basis(const Matrix& mass, const Matrix& stiffness) {
+// the nodal residual cannot afford. With a factor K = B^T B, L^-1 K L^-T = X^T X for
+// X = B L^-T, so omega_i and Y are the singular values and right singular vectors of X:
+// Y stays orthogonal and the backward error of the SVD, eps omega_max, is absolute in omega
+// (Demmel 1997, Applied Numerical Linear Algebra, Sec. 5.4). By Sylvester's law of inertia
+// the omega^2 have the signs of K's eigenvalues, so K >= 0 is checked here.
+ModalBasis modal_basis(const Matrix& mass, const Matrix& stiffness, const Matrix& factor) {
   const Eigen::Index n = mass.rows();
   const Matrix symmetric_mass = symmetric_part(mass);
   const Eigen::LLT<Matrix> cholesky(symmetric_mass);
@@ -71,22 +75,43 @@ ModalBasis modal_basis(const Matrix& mass, const Matrix& stiffness) {
               "is below n eps max |M| = " +
               to_text(static_cast<double>(n) * kEpsilon * symmetric_mass.cwiseAbs().maxCoeff()) +
               ")");
-  Matrix reduced = symmetric_part(stiffness);
-  cholesky.matrixL().solveInPlace(reduced);              // L^-1 K
-  cholesky.matrixL().solveInPlace(reduced.transpose());  // L^-1 K L^-T
-  reduced = symmetric_part(reduced);
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(reduced);
-  if (eigen.info() != Eigen::Success) {
-    throw NumericalError(kFunction + ": the symmetric eigensolver of (K, M) did not converge");
+  Vector omega_squared;  // ascending
+  Matrix Y;
+  double zero_level = 0.0;
+  if (factor.size() > 0) {
+    Matrix scaled = factor.transpose();       // B^T, n x r
+    cholesky.matrixL().solveInPlace(scaled);  // L^-1 B^T = X^T
+    const Eigen::BDCSVD<Matrix> svd(scaled.transpose(), Eigen::ComputeFullV);
+    if (svd.info() != Eigen::Success)
+      throw NumericalError(kFunction + ": the SVD of B L^-T did not converge");
+    // Singular values descending, and zero beyond rank(X) when r < n.
+    Vector sigma = Vector::Zero(n);
+    sigma.head(svd.singularValues().size()) = svd.singularValues();
+    omega_squared = sigma.reverse().cwiseAbs2();
+    Y = svd.matrixV().rowwise().reverse();
+    // omega carries an absolute error ~ n eps omega_max: below that it is zero.
+    const double level = 4.0 * static_cast<double>(n + 4) * kEpsilon * sigma(0);
+    zero_level = level * level;
+  } else {
+    Matrix reduced = symmetric_part(stiffness);
+    cholesky.matrixL().solveInPlace(reduced);              // L^-1 K
+    cholesky.matrixL().solveInPlace(reduced.transpose());  // L^-1 K L^-T
+    reduced = symmetric_part(reduced);
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(reduced);
+    if (eigen.info() != Eigen::Success) {
+      throw NumericalError(kFunction + ": the symmetric eigensolver of (K, M) did not converge");
+    }
+    omega_squared = eigen.eigenvalues();
+    Y = eigen.eigenvectors();
+    // The computed omega^2 carry an absolute error of a few n eps omega_max^2 (backward
+    // stable eigensolver on ||L^-1 K L^-T||_2 = omega_max^2): below that they are zero.
+    const double largest = omega_squared.cwiseAbs().maxCoeff();
+    zero_level = 4.0 * static_cast<double>(n + 4) * kEpsilon * largest;
+    require(omega_squared(0) >= -zero_level,
+            kFunction + ": K is not positive semidefinite (eigenvalue " +
+                to_text(omega_squared(0)) + " of (K, M), below the rounding level -" +
+                to_text(zero_level) + ")");
   }
-  const Vector& omega_squared = eigen.eigenvalues();  // ascending
-  // The computed omega^2 carry an absolute error of a few n eps omega_max^2 (backward
-  // stable eigensolver on ||L^-1 K L^-T||_2 = omega_max^2): below that they are zero.
-  const double largest = omega_squared.cwiseAbs().maxCoeff();
-  const double zero_level = 4.0 * static_cast<double>(n + 4) * kEpsilon * largest;
-  require(omega_squared(0) >= -zero_level,
-          kFunction + ": K is not positive semidefinite (eigenvalue " + to_text(omega_squared(0)) +
-              " of (K, M), below the rounding level -" + to_text(zero_level) + ")");
   ModalBasis basis;
   basis.frequencies.resize(n);
   basis.scale.resize(n);
@@ -97,7 +122,7 @@ ModalBasis modal_basis(const Matrix& mass, const Matrix& stiffness) {
     basis.scale(i) = zero ? 1.0 : basis.frequencies(i);
     basis.modal_spring(i) = basis.frequencies(i);
   }
-  basis.shapes = cholesky.matrixU().solve(eigen.eigenvectors());  // Phi = L^-T Y
+  basis.shapes = cholesky.matrixU().solve(Y);  // Phi = L^-T Y
   basis.mass_shapes = symmetric_mass * basis.shapes;
   const Matrix gram = basis.shapes.transpose() * basis.mass_shapes;
   basis.orthonormality_defect = (gram - Matrix::Identity(n, n)).cwiseAbs().maxCoeff();
@@ -373,6 +398,22 @@ double nodal_relative_residual(const StructuralSystem& system, const StructuralC
   return scale > 0.0 ? residual.norm() / scale : residual.norm();
 }
 
+// An optional factor F of X = F^T F: n columns, finite, and F^T F = X to the rounding of the
+// product, 4 (r + 4) eps max (|F|^T |F|).
+void require_factor(const char* name, const char* of, const Matrix& F, const Matrix& X) {
+  if (F.size() == 0) return;
+  require(F.cols() == X.rows() && F.rows() > 0, kFunction + ": " + name + " must have " +
+                                                    std::to_string(X.rows()) + " columns, got " +
+                                                    size_text(F));
+  require(F.allFinite(), kFunction + ": " + name + " has non-finite entries");
+  const double bound = 4.0 * static_cast<double>(F.rows() + 4) * kEpsilon *
+                       (F.cwiseAbs().transpose() * F.cwiseAbs()).maxCoeff();
+  const double defect = (F.transpose() * F - X).cwiseAbs().maxCoeff();
+  require(defect <= bound, kFunction + ": " + name + " does not factor " + of + ": max |F^T F - " +
+                               of + "| = " + to_text(defect) + " above the rounding level " +
+                               to_text(bound));
+}
+
 void validate(const StructuralSystem& system, const StructuralCost& cost) {
   const Eigen::Index n = system.mass.rows();
   const Eigen::Index m = system.input.cols();
@@ -400,6 +441,9 @@ void validate(const StructuralSystem& system, const StructuralCost& cost) {
   detail::require_symmetric(kFunction, "Q_q", cost.displacement);
   detail::require_symmetric(kFunction, "Q_v", cost.velocity);
   detail::require_symmetric(kFunction, "R", cost.control);
+  require_factor("the stiffness factor B", "K", system.stiffness_factor, system.stiffness);
+  require_factor("the displacement weight factor W", "Q_q", cost.displacement_factor,
+                 cost.displacement);
 }
 
 }  // namespace
@@ -415,7 +459,7 @@ StructuralLqrResult structural_lqr(const StructuralSystem& system, const Structu
           kFunction + ": R is not positive definite (Cholesky factorization failed or a pivot " +
               "is below m eps max |R|)");
 
-  const ModalBasis basis = modal_basis(system.mass, system.stiffness);
+  const ModalBasis basis = modal_basis(system.mass, system.stiffness, system.stiffness_factor);
   const Matrix& Phi = basis.shapes;
 
   // C, and D = Phi^T C Phi: modal damping C = M Phi diag(2 zeta omega) Phi^T M has
@@ -432,7 +476,13 @@ StructuralLqrResult structural_lqr(const StructuralSystem& system, const Structu
     problem.damping = symmetric_part(Phi.transpose() * nodal_damping * Phi);
   }
   const Vector sigma_inverse = basis.scale.cwiseInverse();
-  const Matrix modal_displacement = symmetric_part(Phi.transpose() * cost.displacement * Phi);
+  Matrix modal_displacement;
+  if (cost.displacement_factor.size() > 0) {
+    const Matrix weighted_shapes = cost.displacement_factor * Phi;  // W Phi
+    modal_displacement = weighted_shapes.transpose() * weighted_shapes;
+  } else {
+    modal_displacement = symmetric_part(Phi.transpose() * cost.displacement * Phi);
+  }
   problem.displacement_weight =
       sigma_inverse.asDiagonal() * modal_displacement * sigma_inverse.asDiagonal();
   problem.velocity_weight = symmetric_part(Phi.transpose() * cost.velocity * Phi);

@@ -74,8 +74,8 @@ ErrorQuadrature error_quadrature(int elements, double x0, int order) {
 
 // The order p of error ~ C h^p over the samples marked in_fit (every sample when
 // `all_samples`); NaN with fewer than two.
-double fitted_order(const std::vector<KernelErrorSample>& samples,
-                    double KernelErrorSample::*error, bool all_samples = false) {
+double fitted_order(const std::vector<KernelErrorSample>& samples, double KernelErrorSample::*error,
+                    bool all_samples = false) {
   std::vector<double> lengths;
   std::vector<double> errors;
   for (const KernelErrorSample& s : samples)
@@ -218,6 +218,12 @@ KernelConvergenceResult run_kernel_convergence_study(const KernelConvergenceSpec
     MeshTiming timing;
     timing.elements = elements;
     const fem::BeamModel model(fem::normalized_beam_parameters(elements));
+    // D_h(x0, x0) for every x0: the scale of the delta part that F - w_inf I removes.
+    const Eigen::MatrixXd identity = fem::discrete_identity_coefficients(model);
+    const auto identity_at_x0 = [&](std::size_t p) {
+      const Eigen::MatrixXd psi = fem::deflection_basis_matrix(model, {spec.positions[p]});
+      return (psi * identity * psi.transpose())(0, 0);
+    };
     std::size_t index = 0;
     for (const fem::FieldCost cost : spec.costs) {
       const double lqr_start = cpu_seconds();
@@ -253,9 +259,11 @@ KernelConvergenceResult run_kernel_convergence_study(const KernelConvergenceSpec
           sample.l2_error = std::sqrt(ref.quadrature.weights.dot(error.cwiseAbs2()));
           sample.max_error_offset =
               (ref.quadrature.points[static_cast<std::size_t>(worst)] - x0) * elements;
-          sample.rounding_level = kEpsilon *
-                                  std::pow(lqr.frequencies.maxCoeff() / lqr.frequencies(0), 2) *
-                                  first_mode_sensitivity(cost, kKernels[k], x0);
+          sample.rounding_level =
+              kEpsilon * (lqr.frequencies.maxCoeff() / lqr.frequencies(0) *
+                              first_mode_sensitivity(cost, kKernels[k], x0) +
+                          std::sqrt(static_cast<double>(model.free_dofs())) *
+                              std::abs(series.delta_weight) * identity_at_x0(p));
           sample.in_fit = sample.max_error > sample.rounding_level;
           sample.fitted_delta_weight =
               fem::fem_feedback_kernel(model, *gains[k]).fitted_delta_weight;

@@ -1,8 +1,11 @@
 #include "kernel_study_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <sstream>
+
+#include "beamlqr/fem/stiffness_factor.hpp"
 
 namespace beamlqr::studies::detail {
 
@@ -36,9 +39,15 @@ control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem:
   system.mass = Eigen::MatrixXd(model.mass());
   system.stiffness = Eigen::MatrixXd(model.stiffness());
   system.input = fem::control_field_input_matrix(model);
-  return control::structural_lqr(
-      system, {Eigen::MatrixXd(nodal.displacement), Eigen::MatrixXd(nodal.velocity),
-               Eigen::MatrixXd(nodal.control)});
+  // K = B^T B: the low frequencies to eps omega_max / omega instead of eps (omega_max / omega)^2.
+  const Eigen::MatrixXd factor(fem::stiffness_factor(model));
+  system.stiffness_factor = factor;
+  control::StructuralCost nodal_cost{Eigen::MatrixXd(nodal.displacement),
+                                     Eigen::MatrixXd(nodal.velocity),
+                                     Eigen::MatrixXd(nodal.control), Eigen::MatrixXd()};
+  if (cost == fem::FieldCost::Energy)
+    nodal_cost.displacement_factor = std::sqrt(weights.displacement) * factor;  // Q_q = a K
+  return control::structural_lqr(system, nodal_cost);
 }
 
 }  // namespace beamlqr::studies::detail

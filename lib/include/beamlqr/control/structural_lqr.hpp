@@ -17,6 +17,11 @@ struct StructuralSystem {
   /// zeta: C = M Phi diag(2 zeta omega) Phi^T M (used when damping is empty)
   double modal_damping_ratio = 0.0;
   Eigen::MatrixXd input;  ///< L, n x m
+  /// Optional B, r x n with K = B^T B (e.g. fem::stiffness_factor: the curvature at the
+  /// quadrature points). The modal solve then takes the singular values of B L^-T, whose
+  /// absolute error eps omega_max leaves the low omega_i a relative error eps omega_max /
+  /// omega_i instead of the eps omega_max^2 / omega_i^2 of the eigensolver on L^-1 K L^-T.
+  Eigen::MatrixXd stiffness_factor;
 };
 
 /// J = int (q^T Q_q q + q'^T Q_v q' + u^T R u) dt.
@@ -24,6 +29,10 @@ struct StructuralCost {
   Eigen::MatrixXd displacement;  ///< Q_q, n x n symmetric PSD
   Eigen::MatrixXd velocity;      ///< Q_v, n x n symmetric PSD
   Eigen::MatrixXd control;       ///< R, m x m symmetric positive definite
+  /// Optional W, r x n with Q_q = W^T W: Phi^T Q_q Phi is then the Gram matrix of W Phi,
+  /// accurate in the low modes where Phi^T Q_q Phi loses eps ||Q_q|| (e.g. an energy cost,
+  /// Q_q = a K, with W = sqrt(a) B).
+  Eigen::MatrixXd displacement_factor;
 };
 
 struct StructuralLqrOptions {
@@ -54,7 +63,8 @@ struct StructuralLqrResult {
 /// without forming M^-1 K (whose nodal CARE is ill conditioned on fine meshes):
 /// 1. K Phi = M Phi Omega^2, Phi^T M Phi = I (Cholesky of M, dense symmetric eigensolver:
 ///    Phi is M-orthonormal to round-off, which the exact decoupling and the nodal residual
-///    need; the price is an absolute error ~ eps omega_max^2 in the low omega_i^2).
+///    need; the price is an absolute error ~ eps omega_max^2 in the low omega_i^2, or, with
+///    a stiffness factor, an SVD of B L^-T and an absolute error ~ eps omega_max in omega_i).
 ///    Frequencies below the eigensolver's rounding are zero (rigid-body modes).
 /// 2. Energy coordinates z = (Sigma eta, eta'), q = Phi eta, Sigma = diag(omega_i, or 1 where
 ///    omega_i = 0): A_z = [[0, Sigma], [-Omega^2 Sigma^-1, -Phi^T C Phi]], B_z = [0; Phi^T L],

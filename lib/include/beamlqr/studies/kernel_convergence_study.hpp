@@ -52,10 +52,12 @@ struct KernelErrorSample {
   double max_error = 0.0;         ///< max over the quadrature points of |K_reg,h - K_reg|
   double l2_error = 0.0;          ///< (int |K_reg,h(x0, xi) - K_reg(x0, xi)|^2 dxi)^(1/2)
   double max_error_offset = 0.0;  ///< xi* - x0 at the largest error, in units of h
-  /// The error that rounding alone leaves: the structural LQR's eigensolver is backward
-  /// stable in the Cholesky-reduced K, so omega_n^2 and Phi^T Q_q Phi carry absolute errors
-  /// ~ eps omega_max^2, a relative delta = eps (omega_max / omega_1)^2 in the first mode; the
-  /// kernel moves by delta |h_1(x0)| max|h_1| (|gamma df/dgamma| + |q df/dq|) at mode 1.
+  /// The error that rounding alone leaves, eps (r S + sqrt(n) |w_inf| D_h(x0, x0)): the
+  /// structural LQR's SVD of B L^-T (fem::stiffness_factor) is backward stable, so omega_1
+  /// and the first mode's weight carry a relative error eps r, r = omega_max / omega_1, and
+  /// the kernel moves by that times S = |h_1(x0)| max|h_1| (|gamma df/dgamma| + |q df/dq|) at
+  /// mode 1; removing the delta part w_inf I from a gain block of n DOFs leaves a random-walk
+  /// rounding of sqrt(n) eps w_inf times the discrete identity's scale.
   double rounding_level = 0.0;
   double fitted_delta_weight = 0.0;  ///< fem::FemFeedbackKernel::fitted_delta_weight
   double delta_weight_error = 0.0;   ///< |fitted - w_inf|
