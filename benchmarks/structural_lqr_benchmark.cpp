@@ -8,16 +8,22 @@
 // gain_difference, ||F - F_closed|| / ||F_closed||. The nodal rows stop at 160 elements: at
 // 320 solve_care on the nodal form runs for over a minute and fails (issue 13); a row where
 // it throws (the point forces from 80 elements) is reported as an error with its message.
+// The "factored" rows pass K = B^T B (fem::stiffness_factor): an SVD of B L^-T instead of the
+// symmetric eigensolver; counter omega_1_error against fem::compute_modal_model (which factors
+// K, so its low frequencies are relatively accurate), for both paths.
 //   OPENBLAS_NUM_THREADS=1 build/release/benchmarks/bench_structural_lqr
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <vector>
 
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/control/structural_lqr.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/loads.hpp"
+#include "beamlqr/fem/modal_model.hpp"
+#include "beamlqr/fem/stiffness_factor.hpp"
 #include "run_benchmarks.hpp"
 
 namespace {
@@ -67,8 +73,14 @@ void set_counters(benchmark::State& state, const Problem& problem,
   state.counters["forward_error"] = care.forward_error_estimate;
 }
 
-void time_structural_lqr(benchmark::State& state, Layout layout, bool closed_form) {
-  const Problem problem = beam_problem(layout, static_cast<int>(state.range(0)));
+void time_structural_lqr(benchmark::State& state, Layout layout, bool closed_form,
+                         bool factored = false) {
+  const int elements = static_cast<int>(state.range(0));
+  Problem problem = beam_problem(layout, elements);
+  beamlqr::fem::BeamParameters parameters;
+  parameters.elements = elements;
+  const beamlqr::fem::BeamModel model(parameters);
+  if (factored) problem.system.stiffness_factor = MatrixXd(beamlqr::fem::stiffness_factor(model));
   StructuralLqrOptions options;
   options.use_closed_form = closed_form;
   StructuralLqrResult result;
@@ -78,6 +90,8 @@ void time_structural_lqr(benchmark::State& state, Layout layout, bool closed_for
   }
   set_counters(state, problem, result.care);
   state.counters["closed_form"] = result.closed_form ? 1.0 : 0.0;
+  const double omega_1 = beamlqr::fem::compute_modal_model(model).frequencies(0);
+  state.counters["omega_1_error"] = std::abs(result.frequencies(0) / omega_1 - 1.0);
   if (layout == Layout::ControlField && !closed_form) {
     const StructuralLqrResult reference =
         beamlqr::control::structural_lqr(problem.system, problem.cost);
@@ -126,6 +140,9 @@ void time_nodal_solve_care(benchmark::State& state, Layout layout) {
 void BM_StructuralLqr_ControlField(benchmark::State& state) {
   time_structural_lqr(state, Layout::ControlField, true);
 }
+void BM_StructuralLqr_ControlFieldFactored(benchmark::State& state) {
+  time_structural_lqr(state, Layout::ControlField, true, true);
+}
 void BM_StructuralLqr_ControlFieldCoupled(benchmark::State& state) {
   time_structural_lqr(state, Layout::ControlField, false);
 }
@@ -152,6 +169,7 @@ void all_sizes(benchmark::internal::Benchmark* benchmark) {
 void nodal_sizes(benchmark::internal::Benchmark* benchmark) { elements(benchmark, {40, 80, 160}); }
 
 BENCHMARK(BM_StructuralLqr_ControlField)->Apply(all_sizes);
+BENCHMARK(BM_StructuralLqr_ControlFieldFactored)->Apply(all_sizes);
 BENCHMARK(BM_StructuralLqr_ControlFieldCoupled)->Apply(all_sizes);
 BENCHMARK(BM_StructuralLqr_PointForces)->Apply(all_sizes);
 BENCHMARK(BM_NodalSolveCare_ControlField)->Apply(nodal_sizes);
