@@ -1,6 +1,5 @@
 #include "beamlqr/studies/kernel_convergence_study.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,10 +28,8 @@ using detail::exact_text;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMaxTruncation = 1'000'000;
-/// Dense n x n matrices alive at the structural LQR's peak (M, K, costs, Phi, P, gains, the
-/// kernels and their temporaries), and bytes per double.
-constexpr double kDenseMatricesAtPeak = 40.0;
-constexpr double kBytesPerDouble = 8.0;
+using detail::kBytesPerDouble;
+using detail::kDenseMatricesAtPeak;
 
 constexpr std::array<analytic::FeedbackKernel, 2> kKernels = {analytic::FeedbackKernel::Position,
                                                               analytic::FeedbackKernel::Velocity};
@@ -46,12 +43,7 @@ struct ErrorQuadrature {
 };
 
 ErrorQuadrature error_quadrature(int elements, double x0, int order) {
-  std::vector<double> ends;
-  for (int i = 0; i <= elements; ++i) ends.push_back(static_cast<double>(i) / elements);
-  if (std::find(ends.begin(), ends.end(), x0) == ends.end()) {
-    ends.push_back(x0);
-    std::sort(ends.begin(), ends.end());
-  }
+  const std::vector<double> ends = detail::grid_with_point(elements + 1, x0);
   const GaussLegendreRule rule = gauss_legendre_rule(order);
   ErrorQuadrature q;
   std::vector<double> weights;
@@ -174,12 +166,8 @@ void KernelConvergenceSpec::validate() const {
           where + "quadrature_points must be in 1..20, got " + std::to_string(quadrature_points));
   require(profile_points >= 3,
           where + "profile_points must be >= 3, got " + std::to_string(profile_points));
-  require(std::isfinite(memory_limit_bytes) && memory_limit_bytes > 0.0,
-          where + "the memory limit must be positive, got " + exact_text(memory_limit_bytes));
-  require(estimated_bytes() <= memory_limit_bytes,
-          where + "the run needs about " + exact_text(std::ceil(estimated_bytes() / 1048576.0)) +
-              " MiB, above the limit of " + exact_text(std::floor(memory_limit_bytes / 1048576.0)) +
-              " MiB (fewer elements or a smaller N_tr, or raise the limit)");
+  detail::require_memory(where, estimated_bytes(), memory_limit_bytes,
+                         "fewer elements or a smaller N_tr");
 }
 
 KernelConvergenceResult run_kernel_convergence_study(const KernelConvergenceSpec& spec) {

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/stiffness_factor.hpp"
 
 namespace beamlqr::studies::detail {
@@ -30,6 +31,17 @@ std::vector<double> grid_with_point(int count, double x0) {
 
 Eigen::VectorXd as_vector(const std::vector<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+void require_memory(const std::string& where, double estimated_bytes, double limit_bytes,
+                    const std::string& advice) {
+  constexpr double kMiB = 1024.0 * 1024.0;
+  require(std::isfinite(limit_bytes) && limit_bytes > 0.0,
+          where + "the memory limit must be positive, got " + exact_text(limit_bytes));
+  require(estimated_bytes <= limit_bytes,
+          where + "the run needs about " + exact_text(std::ceil(estimated_bytes / kMiB)) +
+              " MiB, above the limit of " + exact_text(std::floor(limit_bytes / kMiB)) + " MiB (" +
+              advice + ", or raise the limit)");
 }
 
 control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,

@@ -12,6 +12,11 @@
 
 namespace beamlqr::studies::detail {
 
+/// Dense n x n matrices alive at the structural LQR's peak (M, K, B, costs, Phi, P, gains, the
+/// kernels and their temporaries), for the memory estimates; bytes per double.
+inline constexpr double kDenseMatricesAtPeak = 40.0;
+inline constexpr double kBytesPerDouble = 8.0;
+
 /// Process CPU time, seconds.
 double cpu_seconds();
 
@@ -22,6 +27,12 @@ std::string exact_text(double value);
 std::vector<double> grid_with_point(int count, double x0);
 
 Eigen::VectorXd as_vector(const std::vector<double>& values);
+
+/// Refuses a run whose memory estimate exceeds the limit, before anything is allocated.
+/// @throws std::invalid_argument "<where>the run needs about N MiB, above the limit of L MiB
+///         (<advice>)", or naming a limit that is not positive.
+void require_memory(const std::string& where, double estimated_bytes, double limit_bytes,
+                    const std::string& advice);
 
 /// The LQR of M q'' + K q = M u for a control field u with the consistent `cost`
 /// (fem/consistent_cost.hpp): decoupled in the FEM modes, so control::structural_lqr takes its

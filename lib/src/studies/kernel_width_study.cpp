@@ -19,8 +19,8 @@ namespace {
 using detail::cpu_seconds;
 using detail::exact_text;
 
-constexpr double kBytesPerDouble = 8.0;
-constexpr double kDenseMatricesAtPeak = 40.0;  // as kernel_convergence_study.cpp
+using detail::kBytesPerDouble;
+using detail::kDenseMatricesAtPeak;
 /// The tails are read as K ~ s^(-3/2) exp(-alpha s): a square-root branch point of the symbol.
 constexpr double kBranchPointPower = 1.5;
 
@@ -72,12 +72,8 @@ void KernelWidthSpec::validate() const {
           where + "the mesh needs 2.." + std::to_string(kConvergenceMaxElements) +
               " elements, got " + std::to_string(fem_elements));
   require(grid_points >= 3, where + "grid_points must be >= 3, got " + std::to_string(grid_points));
-  require(std::isfinite(memory_limit_bytes) && memory_limit_bytes > 0.0,
-          where + "the memory limit must be positive, got " + exact_text(memory_limit_bytes));
-  require(estimated_bytes() <= memory_limit_bytes,
-          where + "the run needs about " + exact_text(std::ceil(estimated_bytes() / 1048576.0)) +
-              " MiB, above the limit of " + exact_text(std::floor(memory_limit_bytes / 1048576.0)) +
-              " MiB (a larger c, a coarser grid or mesh, or raise the limit)");
+  detail::require_memory(where, estimated_bytes(), memory_limit_bytes,
+                         "a larger c, a coarser grid or mesh");
 }
 
 KernelWidthResult run_kernel_width_study(const KernelWidthSpec& spec) {
