@@ -390,6 +390,11 @@ TEST_CASE("solve_care rejects bad input, naming the problem", "[care][errors]") 
   options = CareOptions{};
   options.refinement_target = -1.0;
   CHECK_THROWS_WITH(solve_care(A, B, Q, R, options), Contains("refinement_target"));
+  options = CareOptions{};
+  options.method = static_cast<CareMethod>(7);  // e.g. a value cast from a config file
+  CHECK_THROWS_WITH(solve_care(A, B, Q, R, options), Contains("options.method = 7"));
+  options.balance = false;
+  CHECK_THROWS_AS(solve_care(A, B, Q, R, options), std::invalid_argument);
   CHECK_THROWS_AS(solve_care(A, B, asymmetric, R), std::invalid_argument);
 }
 

@@ -225,6 +225,27 @@ TEST_CASE("propagate_linear rejects bad input", "[sim]") {
   options.max_eigenvector_condition = 0.5;
   CHECK_THROWS_WITH(propagate_linear(A, x0, times, options),
                     Catch::Contains("max_eigenvector_condition"));
+  options = PropagationOptions{};
+  options.method = static_cast<PropagationMethod>(-1);
+  CHECK_THROWS_WITH(propagate_linear(A, x0, times, options),
+                    Catch::Contains("is not a PropagationMethod"));
+}
+
+TEST_CASE("an overflowing state is a status, not a success with NaN", "[sim]") {
+  // x' = x from x0 = 1: e^t exceeds the double range after t = 710.
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::Vector2d x0(1.0, -1.0);
+  const Eigen::Vector3d times(0.0, 100.0, 1000.0);
+  for (const PropagationMethod method :
+       {PropagationMethod::Automatic, PropagationMethod::Eigendecomposition,
+        PropagationMethod::MatrixExponential}) {
+    PropagationOptions options;
+    options.method = method;
+    const beamlqr::sim::Trajectory trajectory = propagate_linear(A, x0, times, options);
+    CHECK(trajectory.info == beamlqr::ComputationInfo::NumericalIssue);
+    CHECK_THAT(trajectory.message, Catch::Contains("not finite") && Catch::Contains("1000"));
+    CHECK(trajectory.states.col(1).allFinite());
+  }
 }
 
 TEST_CASE("a single output time returns the initial state", "[sim]") {

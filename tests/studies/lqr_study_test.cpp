@@ -156,6 +156,14 @@ TEST_CASE("run_lqr_study and make_beam_study refuse invalid specs", "[studies][e
     std::get<FieldCostSpec>(spec.setup.cost).weights = bad;
     CHECK_THROWS_AS(run_lqr_study(spec), std::invalid_argument);
   }
+  // Point force fractions outside (0, 1) or not finite, as actuator_layout.hpp promises.
+  for (const std::vector<double>& bad :
+       {std::vector<double>{std::nan(""), 0.5}, std::vector<double>{0.5, 7.0},
+        std::vector<double>{0.0}, std::vector<double>{}}) {
+    spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
+    spec.setup.layout = beamlqr::studies::PointForces{bad};
+    CHECK_THROWS_AS(run_lqr_study(spec), std::invalid_argument);
+  }
   spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
   spec.saturation_limit = 0.0;
   CHECK_THROWS_WITH(run_lqr_study(spec), Catch::Contains("saturation"));

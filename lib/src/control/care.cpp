@@ -434,6 +434,10 @@ CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
 CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
                  const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                  const Matrix* N, const CareOptions& options) {
+  require(options.method == CareMethod::Schur || options.method == CareMethod::SignFunction ||
+              options.method == CareMethod::Doubling,
+          "solve_care: options.method = " + std::to_string(static_cast<int>(options.method)) +
+              " is not a CareMethod");
   require(options.max_iterations >= 1, "solve_care: options.max_iterations must be >= 1, got " +
                                            std::to_string(options.max_iterations));
   require(options.max_refinement_steps >= 0,

@@ -137,6 +137,20 @@ void propagate_by_matrix_exponential(const Balanced& b, const Eigen::Ref<const E
   }
 }
 
+// Success unless a state overflowed (an unstable A over a long horizon): then the status
+// says where, and the states stay as computed.
+Trajectory with_finite_check(Trajectory result) {
+  for (Eigen::Index k = 0; k < result.states.cols(); ++k) {
+    if (!result.states.col(k).allFinite()) {
+      result.message = std::string(kFunction) + ": the state is not finite (overflow) from t = " +
+                       std::to_string(result.times(k)) + " s on";
+      return result;
+    }
+  }
+  result.info = ComputationInfo::Success;
+  return result;
+}
+
 }  // namespace
 
 Trajectory propagate_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -145,6 +159,11 @@ Trajectory propagate_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
                             const PropagationOptions& options) {
   detail::require_system(A, x0, kFunction);
   detail::require_output_times(times, kFunction);
+  require(options.method == PropagationMethod::Automatic ||
+              options.method == PropagationMethod::Eigendecomposition ||
+              options.method == PropagationMethod::MatrixExponential,
+          std::string(kFunction) + ": options.method = " +
+              std::to_string(static_cast<int>(options.method)) + " is not a PropagationMethod");
   require(options.max_eigenvector_condition >= 1.0,
           std::string(kFunction) + ": max_eigenvector_condition must be >= 1, got " +
               std::to_string(options.max_eigenvector_condition));
@@ -160,8 +179,7 @@ Trajectory propagate_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
     const bool usable = factors.ok && factors.condition <= options.max_eigenvector_condition;
     if (usable) {
       propagate_by_eigendecomposition(factors, balanced, x0, result);
-      result.info = ComputationInfo::Success;
-      return result;
+      return with_finite_check(std::move(result));
     }
     if (options.method == PropagationMethod::Eigendecomposition) {
       throw NumericalError(std::string(kFunction) +
@@ -171,8 +189,7 @@ Trajectory propagate_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
     }
   }
   propagate_by_matrix_exponential(balanced, x0, result);
-  result.info = ComputationInfo::Success;
-  return result;
+  return with_finite_check(std::move(result));
 }
 
 }  // namespace beamlqr::sim

@@ -141,8 +141,8 @@ struct CareResult {
 /// Hamiltonian without eigenvalues on the imaginary axis whose stable subspace is a graph,
 /// and that is what the methods test. (Up to version 0.1 an indefinite Q was rejected.)
 /// @throws std::invalid_argument on non-conforming or empty sizes, non-finite entries, Q or
-///         R not symmetric, R not positive definite, or invalid options (naming the problem
-///         and the values).
+///         R not symmetric, R not positive definite, or invalid options (an out-of-range
+///         method among them), naming the problem and the values.
 /// @throws beamlqr::NumericalError when no stabilizing solution exists to working precision,
 ///         the message naming the test that showed it: the Hamiltonian's stable eigenvalue
 ///         count, its stable subspace not a graph, or a closed loop with a pole within its

@@ -38,8 +38,11 @@ struct PropagationOptions {
 ///    however stiff; one exponential per distinct step, and a grid whose steps agree within
 ///    8 eps max|t| is stepped with the one h = (t_last - t_0) / steps. Works for defective A
 ///    (e.g. a double integrator); over k steps the error grows like (k + ||A~|| t) eps.
-/// @throws std::invalid_argument if A is not square or not finite, x0 does not conform, or
-///   times is empty, not finite or not strictly increasing.
+/// A state that overflows (an unstable A over a long horizon) is reported as info =
+/// NumericalIssue with the first time it is not finite in `message`, never as a success.
+/// @throws std::invalid_argument if A is not square or not finite, x0 does not conform,
+///   times is empty, not finite or not strictly increasing, or options.method is not one of
+///   the enumerators.
 /// @throws beamlqr::NumericalError if Eigendecomposition was requested and A is not
 ///   diagonalizable to the stated condition bound.
 [[nodiscard]] Trajectory propagate_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
