@@ -224,6 +224,10 @@ TEST_CASE("an invalid kernel study spec names the field and the value", "[studie
                      s.diagonal_points = {std::numeric_limits<double>::quiet_NaN()};
                    }),
                    "diagonal_points (x0) = nan"});
+  cases.push_back({"x0 twice (one profile file)", with([](KernelStudySpec& s) {
+                     s.diagonal_points = {0.1, 0.5, 1.0 / 10.0};
+                   }),
+                   "diagonal_points (x0) = 0.1 is given twice"});
   cases.push_back(
       {"grid = 2", with([](KernelStudySpec& s) { s.grid_points = 2; }), "grid_points = 2"});
   cases.push_back({"table too large", with([](KernelStudySpec& s) {

@@ -48,9 +48,15 @@ void KernelStudySpec::validate() const {
             "KernelStudySpec: truncation_orders (N_tr) = " + std::to_string(ntr) +
                 " outside 1..10^6, the range in which the modes are validated");
   require(!diagonal_points.empty(), "KernelStudySpec: diagonal_points (x0) is empty");
-  for (const double x0 : diagonal_points)
+  for (std::size_t i = 0; i < diagonal_points.size(); ++i) {
+    const double x0 = diagonal_points[i];
     require(x0 > 0.0 && x0 < 1.0,
             "KernelStudySpec: diagonal_points (x0) = " + to_text(x0) + " outside (0, 1)");
+    // Each point names its own profile file.
+    require(std::find(diagonal_points.begin(), diagonal_points.begin() + i, x0) ==
+                diagonal_points.begin() + i,
+            "KernelStudySpec: diagonal_points (x0) = " + to_text(x0) + " is given twice");
+  }
   require(grid_points >= 3,
           "KernelStudySpec: grid_points = " + std::to_string(grid_points) + ", need at least 3");
   const int max_ntr = *std::max_element(truncation_orders.begin(), truncation_orders.end());

@@ -37,7 +37,8 @@ struct KernelStudySpec {
   int grid_points = 1001;  ///< uniform grid i / (grid_points - 1) on [0, 1], >= 3
   analytic::CostWeighting cost = analytic::CostWeighting::State;
 
-  /// Checks every field: non-empty lists, 1 <= N_tr <= 10^6, 0 < x0 < 1, grid_points >= 3,
+  /// Checks every field: non-empty lists, 1 <= N_tr <= 10^6, 0 < x0 < 1 and no x0 twice
+  /// (each names a profile file), grid_points >= 3,
   /// grid_points x max N_tr <= kKernelMaxTableEntries.
   /// @throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
