@@ -25,6 +25,16 @@ std::vector<std::string> split_commas(const std::string& text) {
   return parts;
 }
 
+// What is wrong with `text` as a decimal int (empty if nothing), and its value.
+std::string decimal_int_problem(const std::string& text, int& value) {
+  const char* last = text.data() + text.size();
+  const std::from_chars_result result = std::from_chars(text.data(), last, value, 10);
+  if (text.empty() || result.ptr != last || result.ec == std::errc::invalid_argument)
+    return "'" + text + "' is not a decimal integer";
+  if (result.ec != std::errc()) return text + " is out of range";
+  return {};
+}
+
 }  // namespace
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -50,19 +60,52 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   return values;
 }
 
+int parse_decimal_int(const std::string& text, const std::string& what) {
+  int value = 0;
+  const std::string problem = decimal_int_problem(text, value);
+  require(problem.empty(), what + ": " + problem);
+  return value;
+}
+
+CLI::Validator decimal_integer() {
+  return CLI::Validator(
+      [](std::string& text) {
+        int value = 0;
+        std::string problem = decimal_int_problem(text, value);
+        if (problem.empty()) text = std::to_string(value);
+        return problem;
+      },
+      "", "decimal integer");
+}
+
 std::vector<int> parse_positive_int_list(const std::string& text, const std::string& what) {
   const std::vector<std::string> parts = split_commas(text);
   require(!parts.empty(), what + ": empty list");
   std::vector<int> values;
   for (const std::string& part : parts) {
-    int value = 0;
-    const char* last = part.data() + part.size();
-    const std::from_chars_result result = std::from_chars(part.data(), last, value);
-    require(result.ec == std::errc() && result.ptr == last && !part.empty() && value >= 1,
-            what + ": '" + part + "' is not a positive integer");
+    const int value = parse_decimal_int(part, what);
+    require(value >= 1, what + ": '" + part + "' is not a positive integer");
     values.push_back(value);
   }
   return values;
+}
+
+void add_max_memory_option(CLI::App* sub, double& limit_gib) {
+  limit_gib = kDefaultMaxMemoryGib;
+  sub->add_option("--max-memory", limit_gib,
+                  "refuse a run whose estimated memory exceeds this many GiB")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+void require_memory(double estimate_bytes, double limit_gib, const std::string& what) {
+  constexpr double kGib = 1024.0 * 1024.0 * 1024.0;
+  std::ostringstream message;
+  message.precision(3);
+  message << what << ": needs an estimated " << estimate_bytes / kGib
+          << " GiB of memory, above the limit of " << limit_gib
+          << " GiB (--max-memory GIB raises it)";
+  require(estimate_bytes <= limit_gib * kGib, message.str());
 }
 
 void write_summary(io::AtomicOutputDirectory& out, const nlohmann::json& summary) {

@@ -2,6 +2,7 @@
 /// @file
 /// Helpers shared by the subcommands: list parsing and JSON output.
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -20,10 +21,29 @@ namespace beamlqr::cli {
 [[nodiscard]] std::vector<double> parse_number_list(const std::string& text,
                                                     const std::string& what);
 
+/// Parses a decimal integer: an optional '-' and digits only (no '+', spaces, or the octal,
+/// hex and binary prefixes CLI11's own conversion accepts: "010" is ten).
+/// @throws std::invalid_argument naming `what` on anything else or a value outside int.
+[[nodiscard]] int parse_decimal_int(const std::string& text, const std::string& what);
+
+/// CLI11 transform for every integer option: rewrites the value through parse_decimal_int,
+/// so "010" reaches the option as 10 and "0x10" is an error.
+[[nodiscard]] CLI::Validator decimal_integer();
+
 /// Parses a comma-separated list of positive integers ("5,10,20").
 /// @throws std::invalid_argument on an empty list, a malformed entry or a value < 1.
 [[nodiscard]] std::vector<int> parse_positive_int_list(const std::string& text,
                                                        const std::string& what);
+
+/// Memory a run may use unless --max-memory says otherwise, GiB.
+inline constexpr double kDefaultMaxMemoryGib = 4.0;
+
+/// Adds `--max-memory GIB` (default kDefaultMaxMemoryGib) to `sub`, bound to `limit_gib`.
+void add_max_memory_option(CLI::App* sub, double& limit_gib);
+
+/// Refuses a run whose estimated memory exceeds the limit, before anything is allocated.
+/// @throws std::invalid_argument naming `what`, the estimate and the limit.
+void require_memory(double estimate_bytes, double limit_gib, const std::string& what);
 
 /// Stages `summary` as summary.json (numbers in shortest round-trip form).
 void write_summary(io::AtomicOutputDirectory& out, const nlohmann::json& summary);

@@ -51,7 +51,10 @@ std::vector<double> to_vector(const Eigen::VectorXd& values) {
 
 void run_fem(const FemOptions& options) {
   require(!options.out.empty(), "fem: --out DIR is required");
-  const studies::FemValidationResult result = studies::run_fem_validation_study(make_spec(options));
+  const studies::FemValidationSpec requested = make_spec(options);
+  requested.validate();
+  io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
+  const studies::FemValidationResult result = studies::run_fem_validation_study(requested);
   const studies::FemValidationSpec& spec = result.spec;
   const fem::BeamParameters& parameters = spec.parameters;
   const char* bc_name = fem::to_string(spec.boundary_condition);
@@ -89,7 +92,6 @@ void run_fem(const FemOptions& options) {
     overlay.add_row(row);
   }
 
-  io::AtomicOutputDirectory out(options.out);
   out.write("frequencies.csv", frequencies.to_string());
   out.write("convergence.csv", convergence.to_string());
   out.write("convergence_order.csv", orders.to_string());
@@ -134,14 +136,16 @@ void add_fem_command(CLI::App& app) {
   auto options = std::make_shared<FemOptions>();
   CLI::App* sub = app.add_subcommand(
       "fem", "Finite element beam (paper eqs. 33-35) cross-validated against the analytic one");
-  sub->add_option("--elements", options->elements, "number of elements N_e (default 50)");
+  sub->add_option("--elements", options->elements, "number of elements N_e (default 50)")
+      ->transform(decimal_integer());
   sub->add_option("--bc", options->bc,
                   "boundary condition: clamped-clamped (default), clamped-free, pinned-pinned");
   sub->add_option("--modes", options->modes, "modes kept: 'all' (default) or a count");
   sub->add_option("--convergence", options->convergence,
                   "element counts of the convergence study (default 5,10,20,40,80,160)");
   sub->add_option("--convergence-modes", options->convergence_modes,
-                  "modes whose convergence order is fitted (default 5)");
+                  "modes whose convergence order is fitted (default 5)")
+      ->transform(decimal_integer());
   sub->add_option("--out", options->out,
                   "write frequencies.csv, convergence.csv, convergence_order.csv, mac.csv "
                   "(clamped-clamped), mode_shapes.csv and summary.json into this folder")

@@ -2,6 +2,7 @@
 // increasing truncation N_tr (seed paper Section 2, eqs. 26-30, Figure 2), the paper's and
 // the exact ones, with their localization quantified (studies/kernel_study.hpp). This file
 // parses the options into a KernelStudySpec, runs it and writes the result.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -26,8 +27,24 @@ struct KernelOptions {
   std::string x0 = "0.1,0.25,0.5";
   int grid = 1001;
   std::string cost = "state";
+  double max_memory_gib = kDefaultMaxMemoryGib;
   std::string out;
 };
+
+// Bytes at the peak: one mode table (and a column block of it), every profile of the
+// result, and the largest profile CSV as cells and as text.
+double memory_estimate(const studies::KernelStudySpec& spec) {
+  const double points = spec.grid_points + 1.0;  // x0 may be inserted into the grid
+  const double orders = static_cast<double>(spec.truncation_orders.size());
+  const double max_ntr =
+      *std::max_element(spec.truncation_orders.begin(), spec.truncation_orders.end());
+  const double profiles = static_cast<double>(spec.diagonal_points.size()) * orders * 2.0 *
+                          studies::kKernelStudyKernels.size() * points;
+  const double csv_cells = (2.0 * studies::kKernelStudyKernels.size() * orders + 2.0) * points;
+  constexpr double kCsvTextBytes = 25.0;  // a shortest round-trip double and its comma
+  return 2.0 * sizeof(double) * points * max_ntr + sizeof(double) * profiles +
+         (sizeof(io::CsvCell) + kCsvTextBytes) * csv_cells;
+}
 
 studies::KernelStudySpec make_spec(const KernelOptions& options) {
   studies::KernelStudySpec spec;
@@ -82,7 +99,11 @@ io::CsvTable profile_table(const studies::KernelProfiles& profiles) {
 }
 
 void run_kernel(const KernelOptions& options) {
-  const studies::KernelStudyResult result = studies::run_kernel_study(make_spec(options));
+  const studies::KernelStudySpec requested = make_spec(options);
+  requested.validate();
+  require_memory(memory_estimate(requested), options.max_memory_gib, "kernel");
+  io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
+  const studies::KernelStudyResult result = studies::run_kernel_study(requested);
   const studies::KernelStudySpec& spec = result.spec;
   const char* cost_name = analytic::to_string(spec.cost);
 
@@ -110,7 +131,6 @@ void run_kernel(const KernelOptions& options) {
       {"ntr", "x0", "peak_paper", "peak_velocity", "peak_position", "fwhm", "mass_fraction_005"});
   nlohmann::json kernels = nlohmann::json::array();
   std::vector<std::string> profile_files;
-  io::AtomicOutputDirectory out(options.out);
   for (const studies::KernelProfiles& profiles : result.profiles) {
     const double x0 = profiles.x0;
     for (const studies::KernelTruncation& truncation : profiles.truncations) {
@@ -199,11 +219,13 @@ void add_kernel_command(CLI::App& app) {
   sub->add_option("--x0", options->x0, "comma-separated points x0 in (0, 1) (p/q allowed)")
       ->capture_default_str();
   sub->add_option("--grid", options->grid, "number of uniform grid points on [0, 1], >= 3")
+      ->transform(decimal_integer())
       ->capture_default_str();
   sub->add_option("--cost", options->cost,
                   "state: int |w|^2 + |w_t|^2 + |u|^2 (paper); energy: int |w_xx|^2 + |w_t|^2 + "
                   "|u|^2")
       ->capture_default_str();
+  add_max_memory_option(sub, options->max_memory_gib);
   sub->add_option("--out", options->out,
                   "write profiles_x0_*.csv, metrics.csv and summary.json into this folder")
       ->required();

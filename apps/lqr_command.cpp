@@ -53,8 +53,22 @@ struct LqrOptions {
   int samples = 2001;
   std::string normalization = "mass";
   double saturation = std::numeric_limits<double>::infinity();
+  double max_memory_gib = kDefaultMaxMemoryGib;
   std::string out;
 };
+
+// Bytes at the peak: the dense Hamiltonian's factorizations, and the closed, open and
+// saturated responses (states, inputs and nodal deflection at every sample) with their CSVs.
+double memory_estimate(const LqrOptions &options) {
+  const double states = 4.0 * (options.elements + 1);  // w and w' at every node, and rates
+  const double nodes = options.elements + 1.0;
+  constexpr double kHamiltonianWorkspaces = 12.0;  // Schur form, basis, reordering, refinement
+  constexpr double kResponses = 3.0;
+  constexpr double kCsvBytesPerSample = 20.0 * 65.0;  // ~20 cells of a CsvCell and its text
+  return sizeof(double) * (kHamiltonianWorkspaces * 4.0 * states * states +
+                           kResponses * options.samples * (2.0 * states + nodes)) +
+         kCsvBytesPerSample * options.samples;
+}
 
 control::CareMethod parse_method(const std::string &text) {
   if (text == "schur") return control::CareMethod::Schur;
@@ -407,6 +421,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
 
 void run_lqr(const LqrOptions &options) {
   const studies::LqrStudySpec spec = make_spec(options);
+  require_memory(memory_estimate(options), options.max_memory_gib, "lqr");
   io::AtomicOutputDirectory out(options.out);
   const studies::LqrStudyResult result = studies::run_lqr_study(spec);
   nlohmann::json summary = summarize(options, spec, result);
@@ -456,6 +471,7 @@ void add_lqr_command(CLI::App &app) {
                   "clamped-clamped | clamped-free | pinned-pinned")
       ->capture_default_str();
   sub->add_option("--elements", options->elements, "finite elements N_e")
+      ->transform(decimal_integer())
       ->capture_default_str()
       ->check(CLI::Range(3, kMaxElements));
   sub->add_option("--method", options->method, "CARE method: schur | sign-function | doubling")
@@ -471,6 +487,7 @@ void add_lqr_command(CLI::App &app) {
           ->capture_default_str();
   sub->add_option("--horizon", options->horizon, "simulated time, s")->capture_default_str();
   sub->add_option("--samples", options->samples, "output times of the response")
+      ->transform(decimal_integer())
       ->capture_default_str()
       ->check(CLI::Range(2, 100000));
   sub->add_option("--normalization", options->normalization,
@@ -480,6 +497,7 @@ void add_lqr_command(CLI::App &app) {
                   "actuator limit (N or N m): also simulate u = sat(-F x) with GSL rk8pd "
                   "over the "
                   "horizon (slow: the explicit stepper is limited by omega_max)");
+  add_max_memory_option(sub, options->max_memory_gib);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();
   sub->callback([options, actuators] {

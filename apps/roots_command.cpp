@@ -48,6 +48,7 @@ void add_roots_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "roots", "Roots k_n of cos k cosh k = 1 (paper eq. 8) and sigma_n of eq. 7");
   sub->add_option("--count", options->count, "number of roots N (1 to 10^7)")
+      ->transform(decimal_integer())
       ->required()
       ->check(CLI::Range(1, 10'000'000));
   sub->add_option("--out", options->out, "write roots.csv and summary.json into this folder");

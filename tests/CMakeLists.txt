@@ -3,12 +3,17 @@
 add_library(beamlqr_catch_main STATIC catch_main.cpp)
 target_link_libraries(beamlqr_catch_main PUBLIC Catch2::Catch2)
 
+# TIMEOUT (seconds, optional) bounds each test of the executable.
 function(beamlqr_add_test_executable name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE beamlqr_catch_main ${T_LIBS} beamlqr_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  if(T_TIMEOUT)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${T_TIMEOUT})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  endif()
 endfunction()
 
 beamlqr_add_test_executable(analytic_tests
@@ -70,6 +75,16 @@ if(BEAMLQR_BUILD_APPS)
   target_compile_definitions(cli_tests PRIVATE
     BEAMLQR_CLI_PATH="$<TARGET_FILE:beamlqr_cli>")
   add_dependencies(cli_tests beamlqr_cli)
+
+  # The output contract: bad input, replaced and concurrent results, signals (which wait
+  # for a staging folder to appear, hence the timeout).
+  beamlqr_add_test_executable(cli_contract_tests
+    SOURCES cli/contract_cli_test.cpp
+    LIBS nlohmann_json::nlohmann_json
+    TIMEOUT 120)
+  target_compile_definitions(cli_contract_tests PRIVATE
+    BEAMLQR_CLI_PATH="$<TARGET_FILE:beamlqr_cli>")
+  add_dependencies(cli_contract_tests beamlqr_cli)
 endif()
 
 # Builds a small project against the *installed* package (find_package(beamlqr)) and runs

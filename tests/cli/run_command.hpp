@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -36,13 +37,16 @@ inline std::filesystem::path fresh_temp_dir(const std::string& tag) {
   return dir;
 }
 
-/// Runs `beamlqr <arguments>` (arguments are passed through the shell as written).
-inline CommandResult run_beamlqr(const std::string& arguments) {
-  const std::filesystem::path capture = fresh_temp_dir("capture");
+/// Runs `beamlqr <arguments>` (arguments are passed through the shell as written), with
+/// standard output captured, or sent to `stdout_path` when one is given.
+inline CommandResult run_beamlqr(const std::string& arguments,
+                                 const std::string& stdout_path = "") {
+  static std::atomic<int> calls{0};  // one capture folder per call: tests may run in threads
+  const std::filesystem::path capture = fresh_temp_dir("capture-" + std::to_string(calls++));
   std::filesystem::create_directories(capture);
-  const std::string command = std::string("'") + BEAMLQR_CLI_PATH + "' " + arguments + " >'" +
-                              (capture / "out").string() + "' 2>'" + (capture / "err").string() +
-                              "' </dev/null";
+  const std::string out = stdout_path.empty() ? (capture / "out").string() : stdout_path;
+  const std::string command = std::string("'") + BEAMLQR_CLI_PATH + "' " + arguments + " >'" + out +
+                              "' 2>'" + (capture / "err").string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   CommandResult result;
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -1,0 +1,256 @@
+// The output contract of every subcommand (README, "Command line"): bad input is status 2
+// with one line on stderr and the output folder exactly as before; results appear whole
+// (one rename), replace a previous result whole, survive signals and concurrent runs.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/run_command.hpp"
+
+namespace fs = std::filesystem;
+using namespace beamlqr::test;
+
+namespace {
+
+constexpr const char* kStagingPrefix = ".beamlqr-staging-";
+
+// The names in `dir` with their contents, sorted: the "exact folder contents" compared.
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> entries;
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return entries;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    std::string line = entry.path().filename().string();
+    const fs::file_status status = entry.symlink_status();
+    if (fs::is_regular_file(status)) line += " = " + slurp(entry.path());
+    if (fs::is_directory(status)) line += "/";
+    if (fs::is_symlink(status)) line += " -> " + fs::read_symlink(entry.path()).string();
+    entries.push_back(line);
+  }
+  std::sort(entries.begin(), entries.end());
+  return entries;
+}
+
+// A previous result folder: summary.json and one more file.
+void make_result(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\"study\": \"old\"}\n";
+  std::ofstream(dir / "old.csv") << "x\n1\n";
+}
+
+struct BadInput {
+  const char* arguments;
+  const char* message;  // a part of the one stderr line
+};
+
+// Every case: exit status 2, one line containing the message, nothing on stdout, and the
+// target's parent holding exactly what it held before (no new target, no staging folder).
+void check_refused(const BadInput& c, const fs::path& parent, const fs::path& target) {
+  CAPTURE(c.arguments);
+  const std::vector<std::string> before = listing(parent);
+  const std::vector<std::string> target_before = listing(target);
+  const CommandResult result =
+      run_beamlqr(std::string(c.arguments) + " --out '" + target.string() + "'");
+  CHECK(result.status == 2);
+  CHECK(line_count(result.err) == 1);
+  CHECK_THAT(result.err, Catch::Contains(c.message));
+  CHECK(result.out.empty());
+  CHECK(listing(parent) == before);
+  CHECK(listing(target) == target_before);
+}
+
+const std::vector<BadInput> kBadInputs = {
+    // Decimal integers only: CLI11's own conversion reads 0x, 0b and leading-zero octal.
+    {"roots --count 0x10", "not a decimal integer"},
+    {"roots --count 0b11", "not a decimal integer"},
+    {"roots --count ' 7'", "not a decimal integer"},
+    {"roots --count +7", "not a decimal integer"},
+    {"roots --count 99999999999", "out of range"},
+    {"kernel --grid 0x20", "not a decimal integer"},
+    {"fem --elements 1e2", "not a decimal integer"},
+    {"lqr --samples 0x10", "not a decimal integer"},
+    {"kernel --ntr 0x5", "not a decimal integer"},
+    // No empty values.
+    {"lqr --q ''", "empty value for --q"},
+    {"lqr --r=", "empty value for --r"},
+    {"kernel --x0 ''", "empty value for --x0"},
+    // Options that do not apply to the chosen scenario.
+    {"lqr --scenario distributed --actuators 1.5", "--actuators"},
+    {"lqr --scenario distributed --actuators 1/2", "--actuators"},
+    {"lqr --cost l2 --q 0.1", "--q"},
+    // File names derived from values: two x0 that name one profile file.
+    {"kernel --ntr 5 --grid 11 --x0 0.1,1/10", "given twice"},
+    {"kernel --ntr 5 --grid 11 --x0 0.1,0.1", "given twice"},
+    // Resource limits, refused before allocating.
+    {"kernel --grid 50000 --ntr $(seq -s, 1000)", "GiB of memory"},
+    {"lqr --elements 400 --samples 100000", "GiB of memory"},
+    {"kernel --grid 2001 --max-memory 0", "--max-memory"},
+};
+
+}  // namespace
+
+TEST_CASE("bad input: status 2, one line, the folder as before", "[cli][contract]") {
+  const fs::path parent = fresh_temp_dir("contract-bad");
+  fs::create_directories(parent);
+  for (const BadInput& c : kBadInputs) check_refused(c, parent, parent / "new");
+  // The same into an existing result, which must stay exactly as it was.
+  make_result(parent / "old");
+  for (const BadInput& c : kBadInputs) check_refused(c, parent, parent / "old");
+  fs::remove_all(parent);
+}
+
+TEST_CASE("a target that is not a result folder is refused before computing", "[cli][contract]") {
+  const fs::path parent = fresh_temp_dir("contract-target");
+  fs::create_directories(parent / "user");
+  std::ofstream(parent / "user" / "notes.txt") << "mine";
+  fs::create_directories(parent / "odd" / "summary.json");
+  std::ofstream(parent / "file") << "not a folder";
+  fs::create_symlink("loop", parent / "loop");
+  check_refused({"roots --count 3", "neither empty nor a result folder"}, parent, parent / "user");
+  check_refused({"roots --count 3", "neither empty nor a result folder"}, parent, parent / "odd");
+  check_refused({"roots --count 3", "not a folder"}, parent, parent / "file");
+  check_refused({"roots --count 3", "output directory"}, parent, parent / "loop" / "x");
+  check_refused({"roots --count 3", "output directory"}, parent, parent / (std::string(300, 'n')));
+  fs::remove_all(parent);
+}
+
+TEST_CASE("integers are decimal: a leading zero is not octal", "[cli][contract]") {
+  for (const char* count : {"010", "08"}) {
+    CAPTURE(count);
+    const CommandResult result = run_beamlqr(std::string("roots --count ") + count);
+    CHECK(result.status == 0);
+    CHECK(line_count(result.out) == 1 + std::stoi(count));
+  }
+}
+
+TEST_CASE("lost standard output is an error", "[cli][contract]") {
+  const CommandResult result = run_beamlqr("roots --count 3", "/dev/full");
+  CHECK(result.status == 2);
+  CHECK(line_count(result.err) == 1);
+  CHECK_THAT(result.err, Catch::Contains("standard output"));
+}
+
+TEST_CASE("a new result replaces the previous one as a whole", "[cli][contract]") {
+  const fs::path parent = fresh_temp_dir("contract-replace");
+  fs::create_directories(parent);
+  const fs::path target = parent / "fem";
+  const std::string common =
+      "fem --elements 8 --convergence 4,8 --convergence-modes 2 --out '" + target.string() + "'";
+  REQUIRE(run_beamlqr(common).status == 0);
+  CHECK(fs::exists(target / "mac.csv"));
+  REQUIRE(run_beamlqr(common + " --bc clamped-free").status == 0);
+  CHECK_FALSE(fs::exists(target / "mac.csv"));  // the first run's file is gone
+  CHECK_THAT(slurp(target / "summary.json"), Catch::Contains("clamped-free"));
+  CHECK(listing(parent) == std::vector<std::string>{"fem/"});
+  fs::remove_all(parent);
+}
+
+TEST_CASE("concurrent runs into one folder leave one complete result", "[cli][contract]") {
+  const fs::path parent = fresh_temp_dir("contract-concurrent");
+  fs::create_directories(parent);
+  const fs::path target = parent / "kernel";
+  // Each run writes its own profile file names: a mixture would show as extra files.
+  std::vector<std::thread> runs;
+  std::vector<int> statuses(6, -1);
+  for (std::size_t i = 0; i < statuses.size(); ++i)
+    runs.emplace_back([&, i] {
+      statuses[i] = run_beamlqr("kernel --ntr 5 --grid 11 --x0 0." + std::to_string(i + 1) +
+                                " --out '" + target.string() + "'")
+                        .status;
+    });
+  for (std::thread& run : runs) run.join();
+  for (const int status : statuses) CHECK(status == 0);
+  CHECK(listing(parent).size() == 1);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(target / "summary.json"));
+  REQUIRE(summary["profile_files"].size() == 1);
+  std::vector<std::string> expected{"metrics.csv", summary["profile_files"][0], "summary.json"};
+  std::sort(expected.begin(), expected.end());
+  std::vector<std::string> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(target))
+    files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  CHECK(files == expected);
+  fs::remove_all(parent);
+}
+
+namespace {
+
+// Starts `beamlqr <args>` with its output discarded; returns its pid.
+pid_t start_beamlqr(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(BEAMLQR_CLI_PATH)};
+    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+    argv.push_back(nullptr);
+    // Default dispositions, whatever the test runner ignores (SIGHUP under nohup).
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT})
+      ::signal(signal_number, SIG_DFL);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(BEAMLQR_CLI_PATH, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits (at most a minute) until `parent` holds a staging folder; whether it appeared.
+bool wait_for_staging(const fs::path& parent) {
+  for (int i = 0; i < 6000; ++i) {
+    for (const fs::directory_entry& entry : fs::directory_iterator(parent))
+      if (entry.path().filename().string().rfind(kStagingPrefix, 0) == 0) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("a signal during a run leaves nothing behind", "[cli][contract][signal]") {
+  const fs::path parent = fresh_temp_dir("contract-signal");
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    CAPTURE(signal_number);
+    fs::create_directories(parent);
+    make_result(parent / "out");
+    const std::vector<std::string> before = listing(parent / "out");
+    // The saturated GSL run is slow: the signal arrives while it computes.
+    const pid_t pid = start_beamlqr(
+        {"lqr", "--scenario", "point", "--saturation", "0.01", "--out", (parent / "out").string()});
+    REQUIRE(wait_for_staging(parent));
+    ::kill(pid, signal_number);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == signal_number);
+    CHECK(listing(parent) == std::vector<std::string>{"out/"});
+    CHECK(listing(parent / "out") == before);
+    fs::remove_all(parent);
+  }
+}
+
+TEST_CASE("the leftovers of a SIGKILL are recognisable and cleaned by the next run",
+          "[cli][contract][signal]") {
+  const fs::path parent = fresh_temp_dir("contract-kill");
+  fs::create_directories(parent);
+  const pid_t pid = start_beamlqr(
+      {"lqr", "--scenario", "point", "--saturation", "0.01", "--out", (parent / "out").string()});
+  REQUIRE(wait_for_staging(parent));
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  const std::vector<std::string> left = listing(parent);
+  REQUIRE(left.size() == 1);
+  CHECK(left.front().rfind(kStagingPrefix + std::to_string(pid) + "-", 0) == 0);
+  REQUIRE(run_beamlqr("roots --count 3 --out '" + (parent / "out").string() + "'").status == 0);
+  CHECK(listing(parent) == std::vector<std::string>{"out/"});
+  fs::remove_all(parent);
+}
