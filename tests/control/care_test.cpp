@@ -440,3 +440,44 @@ TEST_CASE("care_relative_residual is zero for the exact scalar solution", "[care
                                                            scalar(1.0), MatrixXd::Ones(2, 2)),
                   std::invalid_argument);
 }
+
+TEST_CASE("extreme weights: solved, or an honest status or message, never a wrong success",
+          "[care][errors]") {
+  // Damped oscillator x'' + 0.1 x' + x = u, Q = q I, R = r: stabilizable and detectable for
+  // every q, r > 0. Closed form in cancellation-free form (p12, p22 roots of quadratics).
+  const double a = 1.0, b = 0.1;
+  MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, -a, -b;
+  B << 0, 1;
+  using Weights = std::pair<double, double>;
+  for (const auto& [q, r] :
+       {Weights{1e300, 1e300}, Weights{1e-300, 1e-300}, Weights{1e150, 1e150},
+        Weights{1e-150, 1e-150}, Weights{1e20, 1.0}, Weights{1e30, 1.0}, Weights{1e100, 1.0},
+        Weights{1e300, 1.0}, Weights{1.0, 1e-150}, Weights{1e-100, 1.0}}) {
+    CAPTURE(q, r);
+    const double ratio = q / r;
+    const double p12 = ratio / (a + std::sqrt(a * a + ratio));
+    const double p22 = (2 * p12 + ratio) / (b + std::sqrt(b * b + 2 * p12 + ratio));
+    MatrixXd exact(2, 2);
+    exact << b * p12 + a * p22 + p12 * p22, p12, p12, p22;
+    exact *= r;
+    try {
+      const CareResult result = solve_care(A, B, q * MatrixXd::Identity(2, 2), scalar(r));
+      if (result.info != beamlqr::ComputationInfo::Success) continue;  // an honest status
+      const double error =
+          ((result.P - exact).cwiseAbs().array() / exact.cwiseAbs().array()).maxCoeff();
+      // A success is right to within its own forward error estimate.
+      CHECK(error <= std::max(kClosedFormTolerance, 10 * result.forward_error_estimate));
+    } catch (const NumericalError& error) {
+      CHECK_THAT(error.what(), Catch::Contains("too far apart in scale"));
+    }
+  }
+  // Q and R scaled together are the same problem: always solved.
+  for (const double s : {1e300, 1e-300, 1e150, 1e-150}) {
+    CAPTURE(s);
+    const CareResult scaled = solve_care(A, B, s * MatrixXd::Identity(2, 2), scalar(s));
+    const CareResult unit = solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0));
+    CHECK(scaled.info == beamlqr::ComputationInfo::Success);
+    CHECK((scaled.P / s - unit.P).norm() <= kClosedFormTolerance * unit.P.norm());
+  }
+}

@@ -23,6 +23,8 @@ using detail::ClosedLoopLyapunov;
 using detail::size_text;
 using Matrix = Eigen::MatrixXd;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+// Weights with sqrt(||Q|| ||R||) beyond 2^+-32 are rescaled before solving (solve()).
+constexpr int kWeightScaleExponent = 32;
 
 void require_size(const char* name, const Eigen::Ref<const Matrix>& M, Eigen::Index rows,
                   Eigen::Index cols) {
@@ -231,9 +233,24 @@ MethodSolution solve_by_schur(const Matrix& A, const Matrix& G, const Matrix& Q)
   detail::RealSchurForm schur = detail::real_schur(H);
   const auto stable = (schur.eigenvalues.real().array() < 0.0).count();
   if (stable != n) {
-    throw_no_stabilizing_solution(
-        std::to_string(stable) +
-        " Hamiltonian eigenvalues have Re < 0, not n = " + std::to_string(n));
+    const std::string count = std::to_string(stable) +
+                              " Hamiltonian eigenvalues have Re < 0, not n = " + std::to_string(n);
+    // Eigenvalues below sqrt(eps) ||H|| are not placed reliably relative to the imaginary
+    // axis: with such a spread (e.g. an extreme Q against B R^-1 B^T) the count does not tell
+    // an unstabilizable mode from a badly scaled problem, and the message says both.
+    const double h_norm = H.cwiseAbs().colwise().sum().maxCoeff();
+    const double smallest = schur.eigenvalues.cwiseAbs().minCoeff();
+    if (smallest < std::sqrt(kEpsilon) * h_norm) {
+      throw NumericalError(
+          "solve_care: no stabilizing solution found: " + count +
+          " (Hamiltonian eigenvalues from |lambda| = " + detail::to_text(smallest) + " to " +
+          detail::to_text(schur.eigenvalues.cwiseAbs().maxCoeff()) +
+          ", ||H||_1 = " + detail::to_text(h_norm) +
+          ", below sqrt(eps) ||H||_1 not resolved): either a mode at or near the imaginary axis "
+          "is not stabilizable by B or not detectable through Q, or Q and B R^-1 B^T are too far "
+          "apart in scale for double precision to tell");
+    }
+    throw_no_stabilizing_solution(count);
   }
   double rcond = 0.0;
   {
@@ -447,6 +464,21 @@ CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matri
           "solve_care: options.refinement_target must be >= 0, got " +
               detail::to_text(options.refinement_target));
   const RiccatiData data = prepare(A, B, Q, R, N);
+  // X solves the equation with (Q, N, R) iff X / s solves it with (Q, N, R) / s: a power of
+  // two s near sqrt(||Q|| ||R||) brings weights of any magnitude near unit scale, exactly.
+  const double q_norm = Q.cwiseAbs().colwise().sum().maxCoeff();
+  const double r_norm = R.cwiseAbs().colwise().sum().maxCoeff();
+  if (q_norm > 0.0) {
+    const int exponent = static_cast<int>(std::lround((std::log2(q_norm) + std::log2(r_norm)) / 2));
+    if (std::abs(exponent) > kWeightScaleExponent) {
+      const double scale = std::ldexp(1.0, exponent);
+      const Matrix scaled_N = N != nullptr ? Matrix(*N / scale) : Matrix();
+      CareResult result =
+          solve(A, B, Q / scale, R / scale, N != nullptr ? &scaled_N : nullptr, options);
+      result.P *= scale;
+      return result;
+    }
+  }
   const bool is_default = options.method == CareMethod::Schur && options.balance;
   CareOptions fallback = options;
   fallback.method = CareMethod::Schur;
