@@ -3,6 +3,7 @@
 // (one rename), replace a previous result whole, survive signals and concurrent runs.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -192,6 +193,8 @@ pid_t start_beamlqr(const std::vector<std::string>& args) {
     std::vector<char*> argv{const_cast<char*>(BEAMLQR_CLI_PATH)};
     for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
+    const rlimit no_core{0, 0};  // SIGQUIT's default action would dump core
+    ::setrlimit(RLIMIT_CORE, &no_core);
     // Default dispositions, whatever the test runner ignores (SIGHUP under nohup).
     for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT})
       ::signal(signal_number, SIG_DFL);

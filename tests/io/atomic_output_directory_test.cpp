@@ -1,5 +1,6 @@
 #include "beamlqr/io/atomic_output_directory.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -203,6 +204,8 @@ TEST_CASE("a signal removes the staging folder and still ends the process", "[io
   for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
     CAPTURE(signal_number);
     const int status = in_child([&] {
+      const rlimit no_core{0, 0};  // SIGQUIT's default action would dump core
+      ::setrlimit(RLIMIT_CORE, &no_core);
       beamlqr::io::remove_staging_on_signals();
       AtomicOutputDirectory out(dir / "new" / "out");
       out.write("summary.json", "{}");
