@@ -95,6 +95,7 @@ const std::vector<BadInput> kBadInputs = {
     // Resource limits, refused before allocating.
     {"kernel --grid 50000 --ntr $(seq -s, 1000)", "GiB of memory"},
     {"lqr --elements 400 --samples 100000", "GiB of memory"},
+    {"fem --elements 100000", "outside 1..2000"},
     {"kernel --grid 2001 --max-memory 0", "--max-memory"},
 };
 

@@ -441,8 +441,9 @@ TEST_CASE("care_relative_residual is zero for the exact scalar solution", "[care
                   std::invalid_argument);
 }
 
-TEST_CASE("extreme weights: solved, or an honest status or message, never a wrong success",
-          "[care][errors]") {
+TEST_CASE(
+    "extreme weights: solved, or an honest status or message, never a wrong success (any method)",
+    "[care][errors]") {
   // Damped oscillator x'' + 0.1 x' + x = u, Q = q I, R = r: stabilizable and detectable for
   // every q, r > 0. Closed form in cancellation-free form (p12, p22 roots of quadratics).
   const double a = 1.0, b = 0.1;
@@ -461,15 +462,24 @@ TEST_CASE("extreme weights: solved, or an honest status or message, never a wron
     MatrixXd exact(2, 2);
     exact << b * p12 + a * p22 + p12 * p22, p12, p12, p22;
     exact *= r;
-    try {
-      const CareResult result = solve_care(A, B, q * MatrixXd::Identity(2, 2), scalar(r));
-      if (result.info != beamlqr::ComputationInfo::Success) continue;  // an honest status
-      const double error =
-          ((result.P - exact).cwiseAbs().array() / exact.cwiseAbs().array()).maxCoeff();
-      // A success is right to within its own forward error estimate.
-      CHECK(error <= std::max(kClosedFormTolerance, 10 * result.forward_error_estimate));
-    } catch (const NumericalError& error) {
-      CHECK_THAT(error.what(), Catch::Contains("too far apart in scale"));
+    for (const CareMethod method :
+         {CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling}) {
+      for (const bool balance : {true, false}) {
+        CAPTURE(method, balance);
+        CareOptions options = with_method(method);
+        options.balance = balance;
+        try {
+          const CareResult result =
+              solve_care(A, B, q * MatrixXd::Identity(2, 2), scalar(r), options);
+          if (result.info != beamlqr::ComputationInfo::Success) continue;  // an honest status
+          const double error =
+              ((result.P - exact).cwiseAbs().array() / exact.cwiseAbs().array()).maxCoeff();
+          // A success is right to within its own forward error estimate.
+          CHECK(error <= std::max(kClosedFormTolerance, 10 * result.forward_error_estimate));
+        } catch (const NumericalError& error) {
+          CHECK_THAT(error.what(), Catch::Contains("too far apart in scale"));
+        }
+      }
     }
   }
   // Q and R scaled together are the same problem: always solved.
