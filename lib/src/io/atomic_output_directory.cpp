@@ -151,6 +151,12 @@ void write_all(int fd, const std::string& contents, const fs::path& path) {
   }
 }
 
+// `<prefix><pid>-<n>`, n counting up in this process.
+std::string next_staging_name() {
+  static std::atomic<unsigned> counter{0};
+  return kStagingPrefix + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
 // fsync of a folder, so that the names in it (new files, a rename) are on disk too.
 int sync_directory(const fs::path& dir) noexcept {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -198,12 +204,10 @@ AtomicOutputDirectory::AtomicOutputDirectory(fs::path dir) : dir_(resolve_target
   }
   remove_stale_staging(parent);
 
-  static std::atomic<unsigned> counter{0};
   registration_ = std::make_unique<SignalRegistration>();
   for (const fs::path& created : created_) registration_->created.push_back(created.string());
   while (true) {
-    staging_ =
-        parent / (kStagingPrefix + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    staging_ = parent / next_staging_name();
     registration_->staging = staging_.string();
     if (::mkdir(staging_.c_str(), 0777) == 0) break;
     const int error = errno;
@@ -241,7 +245,10 @@ void AtomicOutputDirectory::write(const std::string& name, const std::string& co
   staged_.push_back(name);
 
   const int fd = ::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw OutputError("cannot create '" + target.string() + "': " + errno_text(errno));
+  if (fd < 0) {
+    const int error = errno;
+    throw OutputError("cannot create '" + target.string() + "': " + errno_text(error));
+  }
   write_all(fd, contents, target);
   const int sync_error = ::fsync(fd) == 0 ? 0 : errno;
   const int close_error = ::close(fd) == 0 ? 0 : errno;
@@ -268,6 +275,23 @@ void AtomicOutputDirectory::commit() {
       }
       error = errno;
       if (error == ENOENT && attempt < 8) continue;  // a concurrent run moved it meanwhile
+      if (error == EINVAL && attempt < 8) {
+        // No atomic exchange on this file system: the old result goes aside under a staging
+        // name (removed below, or by a later run), then the new one is renamed in.
+        const fs::path aside = dir_.parent_path() / next_staging_name();
+        if (::rename(dir_.c_str(), aside.c_str()) == 0) {
+          std::error_code ignored;
+          if (::rename(staging_.c_str(), dir_.c_str()) == 0) {
+            fs::remove_all(aside, ignored);
+            break;
+          }
+          error = errno;
+          ::rename(aside.c_str(), dir_.c_str());  // put the old result back
+        } else {
+          error = errno;
+          if (error == ENOENT) continue;
+        }
+      }
     }
     throw OutputError("cannot move the result into '" + dir_.string() + "': " + errno_text(error));
   }
