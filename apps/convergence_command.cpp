@@ -33,7 +33,7 @@ struct ConvergenceOptions {
       "1e-24,1e-22,1e-20,1e-18,1e-16,1e-14,1e-12,1e-10,1e-8,1e-6,1e-4,1e-2,1";
   int width_elements = 320;
   int width_grid = 10001;
-  double max_memory_gib = studies::kDefaultMemoryLimitBytes / kBytesPerGiB;
+  double max_memory_gib = kDefaultMaxMemoryGib;
   std::string out;
 };
 
@@ -43,9 +43,6 @@ struct ConvergenceSpecs {
 };
 
 ConvergenceSpecs make_specs(const ConvergenceOptions& options) {
-  require(std::isfinite(options.max_memory_gib) && options.max_memory_gib > 0.0,
-          "convergence --max-memory: must be a positive number of GiB, got " +
-              std::to_string(options.max_memory_gib));
   const double limit = options.max_memory_gib * kBytesPerGiB;
   ConvergenceSpecs specs;
   studies::KernelConvergenceSpec& c = specs.convergence;
@@ -226,17 +223,18 @@ void add_convergence_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--costs", options->costs, "consistent costs: l2, energy")->capture_default_str();
   sub->add_option("--ntr", options->truncation, "modes N_tr of the analytic limit")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(decimal_integer());
   sub->add_option("--control-weights", options->control_weights,
                   "control weights c of the width sweep (cost w^2 + w_t^2 + c u^2)")
       ->capture_default_str();
   sub->add_option("--width-elements", options->width_elements, "FEM mesh of the width sweep")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(decimal_integer());
   sub->add_option("--width-grid", options->width_grid, "grid points of the width sweep")
-      ->capture_default_str();
-  sub->add_option("--max-memory", options->max_memory_gib,
-                  "refuse runs whose memory estimate exceeds this many GiB")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(decimal_integer());
+  add_max_memory_option(sub, options->max_memory_gib);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();
   sub->callback([options] { run_convergence(*options); });

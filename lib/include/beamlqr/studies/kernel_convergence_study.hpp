@@ -14,9 +14,9 @@
 
 namespace beamlqr::studies {
 
-/// Default refusal threshold of the memory estimates, bytes (8 GiB of the 24 of the
-/// reference machine).
-inline constexpr double kDefaultMemoryLimitBytes = 8.0 * 1024.0 * 1024.0 * 1024.0;
+/// Default refusal threshold of the memory estimates, bytes (4 GiB, as the command line's
+/// --max-memory).
+inline constexpr double kDefaultMemoryLimitBytes = 4.0 * 1024.0 * 1024.0 * 1024.0;
 /// The structural LQR is dense O(n^3) in the 2 N_e DOFs.
 inline constexpr int kConvergenceMaxElements = 4000;
 
