@@ -276,9 +276,9 @@ def convergence_table():
                     + cells
                     + [order_text(s["max_error_order"]), order_text(s["l2_error_order"]),
                        fmt(max(offsets), 2) if offsets else "–"])
-    return table(["cost", "kernel", "x₀", "max |K_reg|"]
+    return table(["cost", "kernel", "x₀", "peak of K_reg"]
                  + [f"N_e = {n}" for n in meshes]
-                 + ["order (max)", "order (L²)", "max |ξ*−x₀|/h"], body)
+                 + ["order (max)", "order (L²)", "largest error at (ξ*−x₀)/h within"], body)
 
 
 def delta_weight_table():
@@ -293,7 +293,7 @@ def delta_weight_table():
                      fmt(p[-1]["fitted_delta_weight"], 14), fmt(p[-1]["delta_weight_error"], 2),
                      order_text(s["delta_weight_order"])])
     return table(["cost", "kernel", "w_∞ (symbol)", f"w_h, N_e = {study['elements'][0]}",
-                  f"w_h, N_e = {study['elements'][-1]}", "|w_h − w_∞|", "order"], body)
+                  f"w_h, N_e = {study['elements'][-1]}", "error of w_h", "order"], body)
 
 
 def width_table():

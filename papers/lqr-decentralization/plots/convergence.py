@@ -87,19 +87,29 @@ def errors_figure(data, figures, summary):
         order = s["max_error_order"]
         slope = f", slope {-order:.2f}" if order is not None else ""
         label = (f"{s['cost']}, {s['kernel']}, $x_0$ = {x0_label(s['x0'])}{slope}")
-        left.loglog(n, [p["max_error"] for p in s["samples"]], marker=markers[s["kernel"]],
-                    linestyle=styles[s["cost"]], color=color, markersize=4, label=label)
+        left.loglog(n, [p["max_error"] for p in s["samples"]], linestyle=styles[s["cost"]],
+                    color=color, label=label)
+        # Filled: in the order fit; hollow: at the mesh's rounding level.
+        for fit, face in ((True, color), (False, "none")):
+            mine = [p for p in s["samples"] if p["in_fit"] == fit]
+            left.loglog([p["elements"] for p in mine], [p["max_error"] for p in mine],
+                        marker=markers[s["kernel"]], linestyle="none", color=color,
+                        markerfacecolor=face, markersize=5)
         if s["x0"] == 0.5 and (s["kernel"] == "velocity" or s["cost"] == "energy"):
             d = s["delta_weight_order"]
-            right.loglog(n, [p["delta_weight_error"] for p in s["samples"]],
-                         marker=markers[s["kernel"]], linestyle=styles[s["cost"]], markersize=4,
-                         label=f"{s['cost']}, {s['kernel']}"
+            errors = [p["delta_weight_error"] if p["delta_weight_error"] > 0 else math.nan
+                      for p in s["samples"]]
+            right.loglog(n, errors, marker=markers[s["kernel"]], linestyle=styles[s["cost"]],
+                         markersize=4, label=f"{s['cost']}, {s['kernel']}"
                          + (f", slope {-d:.2f}" if d is not None else ""))
     left.set_xlabel("elements $N_e$")
     left.set_ylabel(r"max$_\xi$ $|K_{reg,h}(x_0,\xi) - K_{reg}(x_0,\xi)|$ (normalised)")
     left.set_title("FEM kernel error against the untruncated PDE kernel")
     left.grid(alpha=0.3, which="both")
-    left.legend(fontsize=7.5)
+    bottom, top = left.get_ylim()
+    left.set_ylim(bottom / 1e4, top)  # room for the legend below the curves
+    left.legend(fontsize=7, loc="lower left", ncol=2,
+                title="hollow markers: at the rounding level, not fitted", title_fontsize=7)
     right.set_xlabel("elements $N_e$")
     right.set_ylabel(r"$|w_h - w_\infty|$ (fitted delta weight)")
     right.set_title(r"delta weight $w_h = tr(CK)/tr(DK)$ against $w_\infty$")
