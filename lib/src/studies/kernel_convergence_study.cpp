@@ -151,9 +151,10 @@ void KernelConvergenceSpec::validate() const {
     require(elements[i] >= 2 && elements[i] <= kConvergenceMaxElements,
             where + "every mesh needs 2.." + std::to_string(kConvergenceMaxElements) +
                 " elements, got " + std::to_string(elements[i]));
-    require(i == 0 || elements[i] > elements[i - 1],
-            where + "the meshes must be strictly increasing, got " +
-                std::to_string(elements[i - 1]) + " before " + std::to_string(elements[i]));
+    if (i > 0)
+      require(elements[i] > elements[i - 1],
+              where + "the meshes must be strictly increasing, got " +
+                  std::to_string(elements[i - 1]) + " before " + std::to_string(elements[i]));
   }
   require(!positions.empty(), where + "the list of positions x0 is empty");
   for (const double x0 : positions)
