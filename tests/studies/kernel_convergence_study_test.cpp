@@ -27,9 +27,10 @@ const studies::KernelConvergenceResult& small_run() {
 
 }  // namespace
 
-TEST_CASE("off the nodes the FEM kernels converge as h^3 (max) and h^3.5 (L2) in the element "
-          "holding x0",
-          "[studies]") {
+TEST_CASE(
+    "off the nodes the FEM kernels converge as h^3 (max) and h^3.5 (L2) in the element "
+    "holding x0",
+    "[studies]") {
   int checked = 0;
   for (const KernelConvergenceSeries& s : small_run().series) {
     if (std::abs(s.x0 - 1.0 / 3.0) > 1e-15) continue;
@@ -77,14 +78,13 @@ TEST_CASE("the fitted delta weight converges as h^4 to the symbol's", "[studies]
     // w_h - w_inf = sum (f_n - w_inf) omega_n^2 / sum omega_n^2 ~ n / sum omega_n^2 = O(h^4).
     CHECK(s.delta_weight_order == Approx(4.0).margin(0.15));
     const bool velocity = s.kernel == analytic::FeedbackKernel::Velocity;
-    const double exact = s.cost == fem::FieldCost::L2 ? (velocity ? 1.0 : 0.0)
-                                                      : (velocity ? std::sqrt(2.0) : 0.5);
+    const double exact =
+        s.cost == fem::FieldCost::L2 ? (velocity ? 1.0 : 0.0) : (velocity ? std::sqrt(2.0) : 0.5);
     CHECK(s.delta_weight == exact);
   }
 }
 
-TEST_CASE("the position kernel's width and tails follow the infinite beam's symbol",
-          "[studies]") {
+TEST_CASE("the position kernel's width and tails follow the infinite beam's symbol", "[studies]") {
   studies::KernelWidthSpec spec;
   spec.control_weights = {1e-16, 1.0};
   spec.fem_elements = 160;
