@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "beamlqr/core/error.hpp"
@@ -218,6 +220,43 @@ TEST_CASE("a signal removes the staging folder and still ends the process", "[io
     CHECK_FALSE(fs::exists(dir));  // the parent it created is gone too
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("a signal that lands in another thread waits for this thread's commit", "[io]") {
+  const fs::path dir = fresh_temp_dir("signal-thread");
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    CAPTURE(signal_number);
+    const int status = in_child([&] {
+      const rlimit no_core{0, 0};
+      ::setrlimit(RLIMIT_CORE, &no_core);
+      beamlqr::io::remove_staging_on_signals();
+      AtomicOutputDirectory out(dir / "out");
+      out.write("summary.json", "{}");
+      // A worker that does not hold the signals back (as a BLAS thread) receives one while
+      // this thread is in a critical section, simulated by holding the signals back here.
+      std::atomic<bool> go{false}, delivered{false};
+      std::thread worker([&] {
+        while (!go.load()) std::this_thread::yield();
+        ::pthread_kill(::pthread_self(), signal_number);
+        delivered.store(true);
+      });
+      worker.detach();
+      sigset_t set;
+      sigemptyset(&set);
+      for (const int held : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&set, held);
+      ::pthread_sigmask(SIG_BLOCK, &set, nullptr);
+      go.store(true);
+      while (!delivered.load()) std::this_thread::yield();
+      out.commit();
+      ::pthread_sigmask(SIG_UNBLOCK, &set, nullptr);  // the handed-on signal ends us here
+      ::_exit(3);
+    });
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == signal_number);
+    CHECK(names(dir) == std::vector<std::string>{"out"});  // committed whole, no staging
+    CHECK(names(dir / "out") == std::vector<std::string>{"summary.json"});
+    fs::remove_all(dir);
+  }
 }
 
 TEST_CASE("concurrent commits into one target leave one complete result", "[io]") {

@@ -1,6 +1,7 @@
 #include "beamlqr/io/atomic_output_directory.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -48,7 +49,16 @@ constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 // Live objects the handler sees; more than a handful at once would be a misuse.
 std::array<std::atomic<Registration*>, 16> g_registrations{};
 
+// The thread that installed the handlers. A process-directed signal may land in any thread
+// (a BLAS worker, say) that does not hold it back; it is handed on to this one, where the
+// critical sections below are atomic with respect to the handler.
+pthread_t g_signal_thread;
+
 extern "C" void remove_staging_and_reraise(int signal_number) {
+  if (!::pthread_equal(::pthread_self(), g_signal_thread)) {
+    ::pthread_kill(g_signal_thread, signal_number);  // pending there until it unblocks
+    return;
+  }
   for (std::atomic<Registration*>& slot : g_registrations) {
     const Registration* registration = slot.load();
     if (registration == nullptr) continue;
@@ -80,6 +90,7 @@ void withdraw(const Registration* registration) noexcept {
 }
 
 // Holds the cleanup signals back in this thread for its lifetime (a commit is not undone).
+// With the handler of remove_staging_on_signals(), that holds them back in the process.
 class SignalBlock {
  public:
   SignalBlock() noexcept {
@@ -314,6 +325,7 @@ void AtomicOutputDirectory::discard() noexcept {
 }
 
 void remove_staging_on_signals() {
+  g_signal_thread = ::pthread_self();
   for (const int signal_number : kCleanupSignals) {
     struct sigaction previous {};
     if (::sigaction(signal_number, nullptr, &previous) != 0) continue;

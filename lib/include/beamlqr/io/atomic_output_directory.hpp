@@ -63,6 +63,8 @@ class AtomicOutputDirectory {
 /// Installs handlers for SIGINT, SIGTERM, SIGHUP and SIGQUIT (those not ignored) that remove
 /// the staging folders of every live AtomicOutputDirectory, with async-signal-safe calls
 /// only, then re-raise the signal with its default action, so the exit status shows it.
+/// A signal that lands in another thread is handed on to the calling thread, so the
+/// guarantee holds for the output folders this thread opens while other threads compute.
 /// For programs (the beamlqr command line); a library user with handlers of its own skips it.
 void remove_staging_on_signals();
 
