@@ -39,10 +39,10 @@ target_compile_definitions(bench_symmetric_inverse PRIVATE EIGEN_USE_BLAS)
 beamlqr_add_benchmark(bench_structural_lqr SOURCES structural_lqr_benchmark.cpp
   LIBS beamlqr::control beamlqr::fem)
 
-# solve_care beside SLICOT SB02MD on every case of the CAREX v2.0 collection (needs the
-# collection's generator, SLICOT BB01AD: libslicot-dev).
+# solve_care beside SLICOT SB02MD and SB02RD on every case of the CAREX v2.0 collection
+# (needs the collection's generator, SLICOT BB01AD: libslicot-dev).
 include(${PROJECT_SOURCE_DIR}/tests/control/carex.cmake)
 if(TARGET beamlqr_carex)
   beamlqr_add_benchmark(bench_carex SOURCES carex_benchmark.cpp
-    LIBS beamlqr::control beamlqr_carex)
+    LIBS beamlqr::control beamlqr_carex beamlqr_quad_care_reference)
 endif()

@@ -20,11 +20,9 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -36,6 +34,7 @@
 #include "beamlqr/studies/lqr_scenario.hpp"
 #include "dense_kernels.hpp"
 #include "hamiltonian_balancing.hpp"  // private (lib/src/control): the white-box floor row
+#include "npy_file.hpp"
 #include "real_schur.hpp"
 #include "run_benchmarks.hpp"
 
@@ -287,25 +286,6 @@ std::vector<int> element_count_list() {
   return counts;
 }
 
-// NumPy format 1.0: magic, little-endian header length, a Python dict literal padded with
-// spaces to a multiple of 64 bytes (ending in a newline), then the column-major doubles.
-void write_npy(const std::filesystem::path& path, const Eigen::MatrixXd& M) {
-  std::string header = "{'descr': '<f8', 'fortran_order': True, 'shape': (" +
-                       std::to_string(M.rows()) + ", " + std::to_string(M.cols()) + "), }";
-  const std::size_t preamble = 10;
-  header.append(64 - (preamble + header.size() + 1) % 64, ' ');
-  header.push_back('\n');
-  const auto length = static_cast<std::uint16_t>(header.size());
-  std::ofstream out(path, std::ios::binary);
-  out.write("\x93NUMPY\x01\x00", 8);
-  const char length_bytes[2] = {static_cast<char>(length & 0xff), static_cast<char>(length >> 8)};
-  out.write(length_bytes, 2);
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  out.write(reinterpret_cast<const char*>(M.data()),
-            static_cast<std::streamsize>(M.size() * sizeof(double)));
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 int export_problems(const std::filesystem::path& directory) {
   std::filesystem::create_directories(directory);
   for (const int scenario : {0, 1}) {
@@ -313,10 +293,10 @@ int export_problems(const std::filesystem::path& directory) {
       const LqrProblem& problem =
           problem_for(scenario == 0 ? LqrScenario::Distributed : LqrScenario::Point, elements);
       const std::string stem = std::to_string(scenario) + "_" + std::to_string(elements) + "_";
-      write_npy(directory / (stem + "A.npy"), problem.A);
-      write_npy(directory / (stem + "B.npy"), problem.B);
-      write_npy(directory / (stem + "Q.npy"), problem.Q);
-      write_npy(directory / (stem + "R.npy"), problem.R);
+      beamlqr::benchmarks::write_npy(directory / (stem + "A.npy"), problem.A);
+      beamlqr::benchmarks::write_npy(directory / (stem + "B.npy"), problem.B);
+      beamlqr::benchmarks::write_npy(directory / (stem + "Q.npy"), problem.Q);
+      beamlqr::benchmarks::write_npy(directory / (stem + "R.npy"), problem.R);
     }
   }
   return 0;

@@ -41,20 +41,23 @@ beamlqr_add_test_executable(analysis_tests
   SOURCES analysis/gain_locality_test.cpp analysis/kernel_profile_metrics_test.cpp
   LIBS beamlqr::analysis)
 
+# Riccati references: binary128 solutions, and the CAREX v2.0 collection (SLICOT BB01AD).
+include(control/carex.cmake)
+
 # The control tests use the finite element beam (through studies) for realistic problems;
 # control itself never depends on fem.
 beamlqr_add_test_executable(control_tests
   SOURCES control/care_test.cpp control/care_reference_test.cpp control/lyapunov_test.cpp
           control/lqr_test.cpp control/modal_kernel_gains_test.cpp
           control/structural_lqr_test.cpp
-  LIBS beamlqr::control beamlqr::studies beamlqr::analytic Boost::headers quadmath)
+  LIBS beamlqr::control beamlqr::studies beamlqr::analytic Boost::headers quadmath
+       beamlqr_quad_care_reference)
 
-# The CAREX v2.0 collection (SLICOT BB01AD) through solve_care; needs libslicot-dev.
-include(control/carex.cmake)
+# The CAREX v2.0 collection through solve_care; needs libslicot-dev.
 if(TARGET beamlqr_carex)
   beamlqr_add_test_executable(carex_tests
     SOURCES control/care_carex_test.cpp
-    LIBS beamlqr::control beamlqr_carex)
+    LIBS beamlqr::control beamlqr_carex beamlqr_quad_care_reference)
 endif()
 
 beamlqr_add_test_executable(studies_tests
@@ -109,4 +112,10 @@ if(BEAMLQR_BUILD_APPS AND BEAMLQR_BUILD_BENCHMARKS AND NOT BEAMLQR_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/papers/pipeline_figures_test.sh
             ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
   set_tests_properties(report_figures_made_by_pipeline PROPERTIES TIMEOUT 600)
+endif()
+
+# The CAREX table's verdicts (benchmarks/carex_table.py) under Debian's interpreter.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME carex_table_verdicts
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/carex_table_test.py)
 endif()

@@ -428,6 +428,71 @@ def schur_time_budget_table(argument="benchmarks/full-sweep"):
                   "residual refined"], body)
 
 
+# ---------------------------------------------------------------- CAREX v2.0 (Section 5.1)
+CAREX_SOLVERS = (("solve_care", "ours"), ("sb02md", "SB02MD"), ("sb02rd", "SB02RD"),
+                 ("scipy", "SciPy"))
+CAREX_VERDICTS = {0: "", 1: " (not stabilizing)", 2: " (no convergence)", 3: "refused"}
+
+
+def carex_cell(row, solver):
+    """A solver's forward error on one case (its residual where no reference exists), or
+    its refusal."""
+    verdict = int(float(row[f"{solver}_verdict"]))
+    if verdict == 3:
+        return "refused"
+    error = float(row[f"{solver}_forward_error"])
+    residual = float(row[f"{solver}_relative_residual"])
+    text = fmt(error, 2) if error >= 0 else "res " + fmt(residual, 2)
+    return text + CAREX_VERDICTS[verdict]
+
+
+def carex_table(argument="benchmarks/carex"):
+    """Every CAREX case: the forward error of each solver (against the exact or binary128
+    solution; the relative residual where there is neither), solve_care's own estimate, and
+    the time of solve_care and SB02MD. Argument: the folder of scripts/bench-carex's output,
+    relative to this file."""
+    directory = pathlib.Path(__file__).parent / argument
+    with open(directory / "carex_table.csv", newline="") as handle:
+        table_rows = list(csv.DictReader(handle))
+    body = []
+    for row in table_rows:
+        estimate = float(row["solve_care_error_estimate"])
+        body.append([row["case"], row["states"]] + [carex_cell(row, s) for s, _ in CAREX_SOLVERS]
+                    + [fmt(estimate, 2) if estimate >= 0 else "–",
+                       fmt(float(row["solve_care_time_us"]), 3),
+                       fmt(float(row["sb02md_time_us"]), 3)])
+    return table(["case", "n"] + [f"{label} error" for _, label in CAREX_SOLVERS]
+                 + ["our estimate", "our time (µs)", "SB02MD time (µs)"], body)
+
+
+def carex_summary_table(argument="benchmarks/carex"):
+    """solve_care against the targets on the whole collection (carex_summary.json)."""
+    directory = pathlib.Path(__file__).parent / argument
+    with open(directory / "carex_summary.json") as handle:
+        result = json.load(handle)
+    def cases(entries):
+        names = [e if isinstance(e, str) else e["case"] for e in entries]
+        return f"{len(names)}" + (f" ({', '.join(names)})" if names else "")
+    ratio = result["time_ratio_sb02md"]
+    body = [["false refusals (solve_care refuses, a peer solves it)", "0",
+             cases(result["false_refusals"])],
+            ["refused by every solver (SB02MD, SB02RD, SciPy and ours)", "–",
+             cases(result["refused_by_every_solver"])],
+            ["false successes (Success: no stabilizing solution exists, the closed loop is "
+             "not stable, or the error exceeds the estimate)", "0",
+             cases(result["false_successes"])],
+            ["forward error above 10× the best accurate peer", "0",
+             cases(result["short_of_best_peer"])],
+            ["error estimate below the true forward error", "0",
+             cases(result["estimate_below_error"])],
+            [f"time ÷ SB02MD, median over the {ratio['cases']} cases with n ≥ 9", "≤ 1.5",
+             fmt(ratio["median"], 3) + f" (max {fmt(ratio['max'], 3)}; without the condition "
+             f"estimate {fmt(ratio['median_nocond'], 3)})"],
+            ["cases above 1.5× SB02MD", "0", cases(ratio["above_1.5"])]]
+    return table(["on the collection's " + str(result["cases"]) + " cases", "target",
+                  "measured"], body)
+
+
 GENERATORS = {name: fn for name, fn in globals().items()
               if callable(fn) and (name.endswith("_table") or name.endswith("_table_x0")
                                    or name.startswith("section_"))}
