@@ -312,56 +312,62 @@ double symmetry_defect(const Matrix& P) {
   return (P - P.transpose()).norm() / norm_or_one(P.norm());
 }
 
-CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
-                               const CareOptions& options) {
-  const Eigen::Index n = data.A.rows();
+// The equation in balanced coordinates x = D x~: A~ = D^-1 A D, Bt~ = Bt D^-1, Q~ = D Q D,
+// P = D^-1 P~ D^-1 (D diagonal, powers of two: exact).
+struct BalancedEquation {
+  Eigen::VectorXd d;
+  Matrix A, Bt, Q, G;
+};
 
-  // Balanced coordinates x = D x~: A~ = D^-1 A D, Bt~ = Bt D^-1, Q~ = D Q D, P = D^-1 P~ D^-1.
-  const Eigen::VectorXd d = options.balance ? detail::balance_hamiltonian(data.A, data.Bt, data.Q)
-                                            : Eigen::VectorXd::Ones(n);
-  const Matrix A = d.cwiseInverse().asDiagonal() * data.A * d.asDiagonal();
-  const Matrix Bt = data.Bt * d.cwiseInverse().asDiagonal();
-  const Matrix Q = d.asDiagonal() * data.Q * d.asDiagonal();
-  const Matrix G = Bt.transpose() * Bt;
+BalancedEquation balanced_equation(const RiccatiData& data, bool balance) {
+  BalancedEquation eq;
+  eq.d = balance ? detail::balance_hamiltonian(data.A, data.Bt, data.Q)
+                 : Eigen::VectorXd::Ones(data.A.rows());
+  eq.A = eq.d.cwiseInverse().asDiagonal() * data.A * eq.d.asDiagonal();
+  eq.Bt = data.Bt * eq.d.cwiseInverse().asDiagonal();
+  eq.Q = eq.d.asDiagonal() * data.Q * eq.d.asDiagonal();
+  eq.G = eq.Bt.transpose() * eq.Bt;
+  return eq;
+}
 
-  CareResult result;
-  result.method = options.method;
+// P0 by the configured method, with its symmetry defect and method diagnostics in `result`.
+MethodSolution solve_by_method(const BalancedEquation& eq, const CareOptions& options,
+                               CareResult& result) {
   MethodSolution solution;
   switch (options.method) {
     case CareMethod::Schur:
-      solution = solve_by_schur(A, G, Q);
+      solution = solve_by_schur(eq.A, eq.G, eq.Q);
       result.symmetry_defect = symmetry_defect(solution.P);
       break;
     case CareMethod::SignFunction:
-      solution = solve_by_sign_function(A, G, Q, options.max_iterations);
+      solution = solve_by_sign_function(eq.A, eq.G, eq.Q, options.max_iterations);
       result.symmetry_defect = symmetry_defect(solution.P);
       break;
     case CareMethod::Doubling:
-      solution = solve_by_doubling(A, G, Q, options.max_iterations, &result.symmetry_defect);
+      solution =
+          solve_by_doubling(eq.A, eq.G, eq.Q, options.max_iterations, &result.symmetry_defect);
       break;
   }
   result.iterations = solution.iterations;
   result.reordered_schur_form = solution.reordered_schur_form;
-  Matrix P = (solution.P + solution.P.transpose()) / 2.0;
-  if (!P.allFinite()) throw_no_stabilizing_solution("the computed solution is not finite");
+  return solution;
+}
 
-  // An unconverged iterate is returned as it is, with its status: refining it would hide
-  // the iteration limit, and it need not be stabilizing.
-  const bool converged = solution.info == ComputationInfo::Success;
-
-  // Newton-Kleinman: (A - G P)^T X + X (A - G P) = -Res(P), P <- P + X (Kleinman 1968),
-  // with the operator frozen at the method's P0 (simplified Newton): the steps share one
-  // factorization - the Schur method's comes with the Hamiltonian's Schur form - and
-  // converge linearly at the rate ~ ||Omega^-1|| ||G|| ||P - P0||, far below the 1/4 of the
-  // floor test because P0 is already accurate.
-  const Eigen::VectorXd d_inverse = d.cwiseInverse();
-  Residual residual = riccati_residual(A, Bt, Q, P, d_inverse);
+// Newton-Kleinman: (A - G P)^T X + X (A - G P) = -Res(P), P <- P + X (Kleinman 1968),
+// with the operator frozen at the method's P0 (simplified Newton): the steps share one
+// factorization - the Schur method's comes with the Hamiltonian's Schur form - and
+// converge linearly at the rate ~ ||Omega^-1|| ||G|| ||P - P0||, far below the 1/4 of the
+// floor test because P0 is already accurate. Refines P in place; returns its residual.
+Residual refine(const BalancedEquation& eq, MethodSolution& solution, const CareOptions& options,
+                bool converged, Matrix& P, int& steps) {
+  const Eigen::VectorXd d_inverse = eq.d.cwiseInverse();
+  Residual residual = riccati_residual(eq.A, eq.Bt, eq.Q, P, d_inverse);
   std::optional<ClosedLoopLyapunov>& refinement_operator = solution.closed_loop;
   // The Newton correction X of a P, empty when the operator cannot be formed or solved.
   const auto newton_correction = [&](const Residual& at) -> std::optional<Matrix> {
     try {
       if (!refinement_operator) {
-        const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
+        const Matrix closed_loop = eq.A - eq.Bt.transpose() * (eq.Bt * P);
         if (!closed_loop.allFinite()) return std::nullopt;
         detail::RealSchurForm schur = detail::real_schur(closed_loop);
         refinement_operator = ClosedLoopLyapunov::orthogonal(std::move(schur.schur_form),
@@ -369,7 +375,7 @@ CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
       }
       return refinement_operator->solve(at.matrix);
     } catch (const NumericalError&) {
-      return std::nullopt;  // P is not stabilizing enough to refine; the proof below decides.
+      return std::nullopt;  // P is not stabilizing enough to refine; the proof decides.
     }
   };
   for (int step = 0; converged && step < options.max_refinement_steps &&
@@ -378,70 +384,107 @@ CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
     const std::optional<Matrix> correction = newton_correction(residual);
     if (!correction) break;
     const Matrix candidate = P + *correction;
-    Residual candidate_residual = riccati_residual(A, Bt, Q, candidate, d_inverse);
+    Residual candidate_residual = riccati_residual(eq.A, eq.Bt, eq.Q, candidate, d_inverse);
     if (!(candidate_residual.merit() < residual.merit())) break;
     // A step that gains less than a factor of 4 has reached the round-off floor, and
     // further steps only cost time.
     const bool at_floor = candidate_residual.merit() > 0.25 * residual.merit();
     P = candidate;
     residual = std::move(candidate_residual);
-    ++result.refinement_steps;
+    ++steps;
     if (at_floor) break;
   }
+  return residual;
+}
 
-  // The closed loop A - B F = D (A~ - G~ P~) D^-1 of the P returned must be proved stable
-  // with a margin (stability_proof), whatever estimate_condition says.
-  const Matrix closed_loop = A - Bt.transpose() * (Bt * P);
-  if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
-  StabilityProof proof;
+// The closed loop A - B F = D (A~ - G~ P~) D^-1 of the P returned, proved stable with a
+// margin (stability_proof) whatever estimate_condition says; an unconverged iterate only
+// gets its poles.
+StabilityProof closed_loop_proof(const BalancedEquation& eq, const MethodSolution& solution,
+                                 bool converged, const Matrix& P, const Matrix& closed_loop) {
   if (converged) {
-    proof = prove_stability(closed_loop, solution.closed_loop ? &*solution.closed_loop : nullptr,
-                            A.norm() + G.norm() * P.norm());
-  } else {
-    proof.poles = quasi_triangular_eigenvalues<double>(
-        detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form);
+    return prove_stability(closed_loop, solution.closed_loop ? &*solution.closed_loop : nullptr,
+                           eq.A.norm() + eq.G.norm() * P.norm());
   }
-  result.closed_loop_poles = std::move(proof.poles);
-  result.pole_error_bound = proof.pole_error_bound;
-  result.stability_margin = proof.margin;
-  const bool proved = !converged || proof.proved();
-  if (options.estimate_condition && converged && std::isfinite(proof.margin)) {
-    // ||Omega^-1|| at the returned P: the proof's own when it took the closed loop's Schur
-    // form; otherwise through the refinement operator at the method's P0, when its basis
-    // keeps the iterates' rounding (~ eps kappa^2, relative) below 1e-3, far inside the
-    // estimate's own 15% (its sep differs from that at the refined P by at most
-    // 2 ||G (P - P0)||); otherwise from the closed loop's Schur form. An operator that is
-    // singular to working precision gives an infinite estimate and a status, not a failure.
-    result.estimate_status = CareEstimateStatus::Estimated;
-    double sep_inverse = proof.sep_inverse;
-    if (std::isnan(sep_inverse)) {
-      const double kappa = solution.closed_loop ? solution.closed_loop->basis_condition() : 0.0;
-      try {
-        if (solution.closed_loop && kEpsilon * kappa * kappa <= 1e-3) {
-          sep_inverse = solution.closed_loop->inverse_norm_estimate();
-        } else {
-          sep_inverse = lyapunov_inverse_norm_estimate<double>(
-              detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form);
-        }
-      } catch (const NumericalError&) {
-        sep_inverse = std::numeric_limits<double>::infinity();
-        result.estimate_status = CareEstimateStatus::SingularOperator;
-      }
-    }
-    const double p_norm = norm_or_one(P.norm());
-    result.condition_estimate =
-        sep_inverse * (Q.norm() + 2.0 * A.norm() * p_norm + G.norm() * p_norm * p_norm) / p_norm;
-    result.forward_error_estimate =
-        sep_inverse * (residual.matrix.norm() + residual_rounding(residual, n)) / p_norm;
-  }
-  result.info = proved ? solution.info : ComputationInfo::NumericalIssue;
-  result.info_detail = proof.failure;
+  StabilityProof proof;
+  proof.poles = quasi_triangular_eigenvalues<double>(
+      detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form);
+  return proof;
+}
 
-  // Back to the caller's coordinates.
+// condition_estimate and forward_error_estimate through ||Omega^-1|| at the returned P: the
+// proof's own when it took the closed loop's Schur form; otherwise through the refinement
+// operator at the method's P0, when its basis keeps the iterates' rounding (~ eps kappa^2,
+// relative) below 1e-3, far inside the estimate's own 15% (its sep differs from that at the
+// refined P by at most 2 ||G (P - P0)||); otherwise from the closed loop's Schur form. An
+// operator that is singular to working precision gives an infinite estimate and a status,
+// not a failure.
+void estimate_errors(const BalancedEquation& eq, const MethodSolution& solution,
+                     const StabilityProof& proof, const Matrix& P, const Matrix& closed_loop,
+                     const Residual& residual, CareResult& result) {
+  result.estimate_status = CareEstimateStatus::Estimated;
+  double sep_inverse = proof.sep_inverse;
+  if (std::isnan(sep_inverse)) {
+    const double kappa = solution.closed_loop ? solution.closed_loop->basis_condition() : 0.0;
+    try {
+      if (solution.closed_loop && kEpsilon * kappa * kappa <= 1e-3) {
+        sep_inverse = solution.closed_loop->inverse_norm_estimate();
+      } else {
+        sep_inverse = lyapunov_inverse_norm_estimate<double>(
+            detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form);
+      }
+    } catch (const NumericalError&) {
+      sep_inverse = std::numeric_limits<double>::infinity();
+      result.estimate_status = CareEstimateStatus::SingularOperator;
+    }
+  }
+  const double p_norm = norm_or_one(P.norm());
+  result.condition_estimate =
+      sep_inverse * (eq.Q.norm() + 2.0 * eq.A.norm() * p_norm + eq.G.norm() * p_norm * p_norm) /
+      p_norm;
+  result.forward_error_estimate =
+      sep_inverse * (residual.matrix.norm() + residual_rounding(residual, P.rows())) / p_norm;
+}
+
+// P and the gain F = R^-1 (B^T P + N^T) = L^-T (Bt P + Nt) in the caller's coordinates.
+void to_caller_coordinates(const RiccatiData& data, const BalancedEquation& eq, const Matrix& P,
+                           const Matrix* N, CareResult& result) {
+  const Eigen::VectorXd d_inverse = eq.d.cwiseInverse();
   result.P = d_inverse.asDiagonal() * P * d_inverse.asDiagonal();
   Matrix BtP = data.Bt * result.P;
   if (N != nullptr) BtP += data.Nt;
   result.gain = data.cholesky.matrixU().solve(BtP);
+}
+
+// The solver as named steps: balance, solve by the method, refine, prove the closed loop
+// stable, estimate the errors, return to the caller's coordinates.
+CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
+                               const CareOptions& options) {
+  const BalancedEquation eq = balanced_equation(data, options.balance);
+  CareResult result;
+  result.method = options.method;
+  MethodSolution solution = solve_by_method(eq, options, result);
+  Matrix P = (solution.P + solution.P.transpose()) / 2.0;
+  if (!P.allFinite()) throw_no_stabilizing_solution("the computed solution is not finite");
+
+  // An unconverged iterate is returned as it is, with its status: refining it would hide
+  // the iteration limit, and it need not be stabilizing.
+  const bool converged = solution.info == ComputationInfo::Success;
+  const Residual residual = refine(eq, solution, options, converged, P, result.refinement_steps);
+
+  const Matrix closed_loop = eq.A - eq.Bt.transpose() * (eq.Bt * P);
+  if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
+  StabilityProof proof = closed_loop_proof(eq, solution, converged, P, closed_loop);
+  if (options.estimate_condition && converged && std::isfinite(proof.margin))
+    estimate_errors(eq, solution, proof, P, closed_loop, residual, result);
+  const bool proved = !converged || proof.proved();
+  result.info = proved ? solution.info : ComputationInfo::NumericalIssue;
+  result.info_detail = proof.failure;
+  result.closed_loop_poles = std::move(proof.poles);
+  result.pole_error_bound = proof.pole_error_bound;
+  result.stability_margin = proof.margin;
+
+  to_caller_coordinates(data, eq, P, N, result);
   result.relative_residual = residual.relative;
   return result;
 }
