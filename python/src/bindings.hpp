@@ -1,0 +1,14 @@
+#pragma once
+// The parts of the `beamlqr` Python module, one per library area; module.cpp calls each once.
+
+#include <pybind11/pybind11.h>
+
+namespace beamlqr::python {
+
+void bind_care(pybind11::module_& module);      // solve_care, lqr, CareResult, residuals
+void bind_lyapunov(pybind11::module_& module);  // solve_lyapunov, static_gain_cost
+void bind_analytic(pybind11::module_& module);  // roots, modes, kernels, Green's function
+void bind_fem(pybind11::module_& module);       // BeamParameters, BeamModel, ModalModel
+void bind_studies(pybind11::module_& module);   // LQR problems of the paper, kernel study
+
+}  // namespace beamlqr::python

@@ -1,0 +1,47 @@
+"""The type stub beamlqr.pyi beside the module names exactly the module's public API, and every
+public function and class carries a docstring."""
+import ast
+import inspect
+import pathlib
+import unittest
+
+import beamlqr
+
+
+def stub_names(path):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    names = set()
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            names.add(node.name)
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            names.add(node.target.id)
+    return names
+
+
+class StubTest(unittest.TestCase):
+    def setUp(self):
+        self.stub = pathlib.Path(beamlqr.__file__).with_name("beamlqr.pyi")
+
+    def test_stub_sits_beside_the_module(self):
+        self.assertTrue(self.stub.is_file(), self.stub)
+
+    def test_stub_and_module_name_the_same_api(self):
+        public = {name for name in dir(beamlqr) if not name.startswith("_")}
+        stubbed = stub_names(self.stub) | {"__version__"}
+        self.assertEqual(public - stubbed, set(), "in the module, missing from the stub")
+        self.assertEqual(stubbed - public - {"__version__"}, set(),
+                         "in the stub, missing from the module")
+
+    def test_every_public_name_is_documented(self):
+        for name in dir(beamlqr):
+            if name.startswith("_"):
+                continue
+            member = getattr(beamlqr, name)
+            if inspect.isclass(member) or callable(member):
+                with self.subTest(name=name):
+                    self.assertTrue((member.__doc__ or "").strip(), name)
+
+
+if __name__ == "__main__":
+    unittest.main()
