@@ -85,6 +85,20 @@ def frame_panel(ax, x0, title, xlabel):
     tidy(ax)
 
 
+def save_figure2(x0s, profiles, ntrs, figures, prefix="kernel"):
+    """The reproduction of Figure 2: the paper's kernel, one panel per x0 (profiles: the
+    columns of each profiles_x0_*.csv), one curve per N_tr, as figures/<prefix>_figure2."""
+    fig, axes = plt.subplots(1, len(x0s), figsize=(4.2 * len(x0s), 3.6), squeeze=False,
+                             gridspec_kw={"wspace": 0.3})
+    for ax, x0, columns in zip(axes[0], x0s, profiles):
+        plot_truncations(ax, columns, "paper", ntrs, colours(len(ntrs)), lw=1.0)
+        frame_panel(ax, x0, title=True, xlabel=True)
+    axes[0][0].set_ylabel(r"$K(x_0, \xi)$ (per unit length$^2$)")
+    axes[0][-1].legend(loc="upper right")
+    fig.suptitle("Paper's feedback kernel, eq. 30 (normalised clamped-clamped beam)", y=1.02)
+    save_tight(fig, figures, f"{prefix}_figure2")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit("usage: kernel.py DATA_DIR FIGURES_DIR")
@@ -101,16 +115,7 @@ def main():
     palette = colours(len(ntrs))
     width = 4.2 * len(x0s)
 
-    # Figure 2 reproduction: the paper's kernel.
-    fig, axes = plt.subplots(1, len(x0s), figsize=(width, 3.6), squeeze=False,
-                             gridspec_kw={"wspace": 0.3})
-    for ax, x0, columns in zip(axes[0], x0s, profiles):
-        plot_truncations(ax, columns, "paper", ntrs, palette, lw=1.0)
-        frame_panel(ax, x0, title=True, xlabel=True)
-    axes[0][0].set_ylabel(r"$K(x_0, \xi)$ (per unit length$^2$)")
-    axes[0][-1].legend(loc="upper right")
-    fig.suptitle("Paper's feedback kernel, eq. 30 (normalised clamped-clamped beam)", y=1.02)
-    save_tight(fig, figures, f"{prefix}_figure2")
+    save_figure2(x0s, profiles, ntrs, figures, prefix)
 
     # Exact velocity kernel versus exact position kernel (regular part) with its limit c G.
     c_position = green_coefficient(metrics, "position")
