@@ -6,12 +6,16 @@
 # NO_EXTRAS: no link-time optimisation of a module whose static libraries are built without
 # it (it would only lengthen the link), no strip (the dev preset keeps debug info).
 pybind11_add_module(beamlqr_python NO_EXTRAS
-  src/module.cpp src/array_arguments.cpp src/care_bindings.cpp src/lyapunov_bindings.cpp
+  src/module.cpp src/array_arguments.cpp src/analytic_options.cpp src/care_bindings.cpp src/lyapunov_bindings.cpp
   src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp)
 # The import name is `beamlqr`; the target is not, so that it cannot clash with the library's.
 set_target_properties(beamlqr_python PROPERTIES OUTPUT_NAME beamlqr)
 target_link_libraries(beamlqr_python PRIVATE beamlqr::beamlqr beamlqr_warnings)
 target_compile_definitions(beamlqr_python PRIVATE BEAMLQR_VERSION="${PROJECT_VERSION}")
+# GCC 12 at -O2 reports potential null dereferences inside pybind11's own keep-alive
+# bookkeeping (detail::clear_patients, inlined std::unordered_map and std::vector code):
+# false positives in a system header that our flags reach through inlining.
+target_compile_options(beamlqr_python PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 # The type stub sits beside the module in the build tree too, so that the tests see the
 # layout of an installed copy.
 add_custom_command(TARGET beamlqr_python POST_BUILD

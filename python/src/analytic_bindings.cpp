@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "analytic_options.hpp"
 #include "array_arguments.hpp"
 #include "beamlqr/analytic/feedback_kernel.hpp"
 #include "beamlqr/analytic/green_function.hpp"
@@ -26,21 +27,19 @@ namespace beamlqr::python {
 namespace {
 
 using analytic::ClampedClampedMode;
-using analytic::CostWeighting;
-using analytic::FeedbackKernel;
 using analytic::ModeNormalization;
 
 using ForcedArray = py::array_t<double, py::array::forcecast>;
 
 // f applied to every entry of the checked array `x` (a float for a scalar x).
 template <class Function>
-py::object elementwise(const Function& f, py::handle x, const char* name) {
+py::object elementwise(const Function& f, py::object x, const char* name) {
   return py::vectorize(f)(ForcedArray(real_array_argument(x, name)));
 }
 
 // f(x, y) with NumPy broadcasting of the checked arrays.
 template <class Function>
-py::object elementwise(const Function& f, py::handle x, const char* x_name, py::handle y,
+py::object elementwise(const Function& f, py::object x, const char* x_name, py::object y,
                        const char* y_name) {
   return py::vectorize(f)(ForcedArray(real_array_argument(x, x_name)),
                           ForcedArray(real_array_argument(y, y_name)));
@@ -56,21 +55,8 @@ const char* mode_normalization_name(ModeNormalization normalization) {
   return normalization == ModeNormalization::UnitL2 ? "unit-l2" : "paper";
 }
 
-FeedbackKernel feedback_kernel(const std::string& name) {
-  return parse_option<FeedbackKernel>(name, "kernel",
-                                      {{"paper", FeedbackKernel::Paper},
-                                       {"velocity", FeedbackKernel::Velocity},
-                                       {"position", FeedbackKernel::Position},
-                                       {"green", FeedbackKernel::Green}});
-}
-
-CostWeighting cost_weighting(const std::string& name) {
-  return parse_option<CostWeighting>(
-      name, "cost", {{"state", CostWeighting::State}, {"energy", CostWeighting::Energy}});
-}
-
 // A 0-d or 1-D array of points as a vector.
-Eigen::VectorXd points_argument(py::handle value, const char* name) {
+Eigen::VectorXd points_argument(const py::object& value, const char* name) {
   const py::array_t<double> points = real_array_argument(value, name);
   if (points.ndim() > 1) {
     throw py::value_error(std::string(name) + " must be a scalar or a 1-D array, got " +
@@ -119,7 +105,7 @@ void bind_analytic(py::module_& module) {
       "count"_a);
   module.def(
       "clamped_clamped_sigma",
-      [](py::handle k) {
+      [](py::object k) {
         return elementwise([](double value) { return analytic::clamped_clamped_sigma(value); }, k,
                            "k");
       },
@@ -145,13 +131,13 @@ void bind_analytic(py::module_& module) {
                              "||h_n||^2 of this normalisation: 1, or k^4 / (1 + k^4).")
       .def(
           "value",
-          [](const ClampedClampedMode& mode, py::handle x) {
+          [](const ClampedClampedMode& mode, py::object x) {
             return elementwise([&mode](double point) { return mode.value(point); }, x, "x");
           },
           "h_n(x), element-wise.\n\nRaises ValueError unless 0 <= x <= 1.", "x"_a)
       .def(
           "derivatives",
-          [](const ClampedClampedMode& mode, py::handle x) {
+          [](const ClampedClampedMode& mode, py::object x) {
             const auto derivative = [&mode, x](double analytic::ModeDerivatives::*order) {
               return elementwise(
                   [&mode, order](double point) { return mode.derivatives(point).*order; }, x, "x");
@@ -171,7 +157,7 @@ void bind_analytic(py::module_& module) {
 
   module.def(
       "clamped_clamped_green_function",
-      [](py::handle x, py::handle xi) {
+      [](py::object x, py::object xi) {
         return elementwise(
             [](double a, double b) { return analytic::clamped_clamped_green_function(a, b); }, x,
             "x", xi, "xi");
@@ -184,7 +170,7 @@ void bind_analytic(py::module_& module) {
 
   module.def(
       "clamped_clamped_mode_table",
-      [](py::handle points, int ntr, const std::string& normalization) {
+      [](py::object points, int ntr, const std::string& normalization) {
         return analytic::clamped_clamped_mode_table(points_argument(points, "points"), ntr,
                                                     mode_normalization(normalization));
       },
@@ -209,7 +195,8 @@ void bind_analytic(py::module_& module) {
       "feedback_kernel_weights",
       [](const std::string& kernel, int ntr, const std::string& cost,
          const std::string& normalization, double control_weight) {
-        return analytic::feedback_kernel_weights(feedback_kernel(kernel), ntr, cost_weighting(cost),
+        return analytic::feedback_kernel_weights(parse_feedback_kernel(kernel), ntr,
+                                                 parse_cost_weighting(cost),
                                                  mode_normalization(normalization), control_weight);
       },
       "The weights w_n, n = 1..ntr, of `kernel` ('paper', 'velocity', 'position', 'green') "
@@ -222,7 +209,7 @@ void bind_analytic(py::module_& module) {
 
   module.def(
       "modal_kernel_matrix",
-      [](py::handle row_modes, py::handle column_modes, py::handle weights) {
+      [](py::object row_modes, py::object column_modes, py::object weights) {
         const Eigen::VectorXd w = vector_argument(weights, "weights");
         return analytic::modal_kernel_matrix(
             matrix_argument(row_modes, "row_modes", -1, w.size()),
@@ -234,12 +221,12 @@ void bind_analytic(py::module_& module) {
 
   module.def(
       "feedback_kernel",
-      [](const std::string& kernel, py::handle x, py::handle xi, int ntr, const std::string& cost,
+      [](const std::string& kernel, py::object x, py::object xi, int ntr, const std::string& cost,
          double control_weight) {
         const Eigen::VectorXd rows = points_argument(x, "x"), columns = points_argument(xi, "xi");
-        const analytic::ModalKernelWeights weights =
-            analytic::feedback_kernel_weights(feedback_kernel(kernel), ntr, cost_weighting(cost),
-                                              ModeNormalization::UnitL2, control_weight);
+        const analytic::ModalKernelWeights weights = analytic::feedback_kernel_weights(
+            parse_feedback_kernel(kernel), ntr, parse_cost_weighting(cost),
+            ModeNormalization::UnitL2, control_weight);
         return analytic::modal_kernel_matrix(analytic::clamped_clamped_mode_table(rows, ntr),
                                              analytic::clamped_clamped_mode_table(columns, ntr),
                                              weights.weights);
@@ -249,7 +236,7 @@ void bind_analytic(py::module_& module) {
 
   module.def(
       "infinite_beam_position_kernel",
-      [](py::handle s, double control_weight) {
+      [](py::object s, double control_weight) {
         return elementwise(
             [control_weight](double offset) {
               return analytic::infinite_beam_position_kernel(offset, control_weight);

@@ -29,7 +29,7 @@ struct CareProblem {
   bool has_cross_term = false;
 };
 
-CareProblem care_problem(py::handle A, py::handle B, py::handle Q, py::handle R, py::handle N) {
+CareProblem care_problem(py::object A, py::object B, py::object Q, py::object R, py::object N) {
   CareProblem problem;
   problem.A = matrix_argument(A, "A");
   const Eigen::Index n = problem.A.rows();
@@ -167,7 +167,7 @@ void bind_care(py::module_& module) {
 
   module.def(
       "solve_care",
-      [](py::handle A, py::handle B, py::handle Q, py::handle R, py::handle N,
+      [](py::object A, py::object B, py::object Q, py::object R, py::object N,
          const std::string& method, bool balance, int max_iterations, int max_refinement_steps,
          double refinement_target, bool estimate_condition) {
         const CareProblem problem = care_problem(A, B, Q, R, N);
@@ -175,13 +175,15 @@ void bind_care(py::module_& module) {
                                            refinement_target, estimate_condition));
       },
       kSolveCareDoc, "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(), py::kw_only(),
-      "method"_a = "schur", "balance"_a = true, "max_iterations"_a = CareOptions{}.max_iterations,
+      "method"_a = "schur", py::arg("balance").noconvert() = true,
+      "max_iterations"_a = CareOptions{}.max_iterations,
       "max_refinement_steps"_a = CareOptions{}.max_refinement_steps,
-      "refinement_target"_a = CareOptions{}.refinement_target, "estimate_condition"_a = true);
+      "refinement_target"_a = CareOptions{}.refinement_target,
+      py::arg("estimate_condition").noconvert() = true);
 
   module.def(
       "lqr",
-      [](py::handle A, py::handle B, py::handle Q, py::handle R, py::handle N) {
+      [](py::object A, py::object B, py::object Q, py::object R, py::object N) {
         CareResult result = solve(care_problem(A, B, Q, R, N), CareOptions{});
         if (result.info != ComputationInfo::Success) {
           throw NumericalError("lqr: solve_care returned info '" +
@@ -194,7 +196,7 @@ void bind_care(py::module_& module) {
 
   module.def(
       "care_relative_residual",
-      [](py::handle A, py::handle B, py::handle Q, py::handle R, py::handle P) {
+      [](py::object A, py::object B, py::object Q, py::object R, py::object P) {
         const CareProblem problem = care_problem(A, B, Q, R, py::none());
         const Eigen::MatrixXd solution =
             matrix_argument(P, "P", problem.A.rows(), problem.A.rows());

@@ -115,7 +115,10 @@ void bind_fem(py::module_& module) {
            "global_dof"_a)
       .def("node_position", &BeamModel::node_position,
            "x_i = i L / N_e, m.\n\nRaises ValueError unless 0 <= node <= N_e.", "node"_a)
-      .def_property_readonly("parameters", &BeamModel::parameters)
+      // A copy: writing to a view of the model's parameters would not reassemble M and K.
+      .def_property_readonly(
+          "parameters", [](const BeamModel& model) { return model.parameters(); },
+          "The parameters the model was built from (a copy).")
       .def_property_readonly("boundary_condition", [](const BeamModel& model) {
         return std::string(fem::to_string(model.boundary_condition()));
       });
@@ -144,7 +147,7 @@ void bind_fem(py::module_& module) {
 
   module.def(
       "modal_assurance_criterion",
-      [](py::handle a, py::handle b) {
+      [](py::object a, py::object b) {
         return fem::modal_assurance_criterion(vector_argument(a, "a"), vector_argument(b, "b"));
       },
       "MAC(a, b) = (a^T b)^2 / ((a^T a)(b^T b)) in [0, 1] (Allemang & Brown 1982).\n\nRaises "

@@ -40,7 +40,7 @@ Raises ValueError on non-conforming sizes, non-finite entries, Q or R not symmet
 void bind_lyapunov(py::module_& module) {
   module.def(
       "solve_lyapunov",
-      [](py::handle A, py::handle Q) {
+      [](py::object A, py::object Q) {
         const Eigen::MatrixXd a = matrix_argument(A, "A");
         const Eigen::MatrixXd q = matrix_argument(Q, "Q", a.rows(), a.rows());
         const py::gil_scoped_release release;
@@ -50,7 +50,7 @@ void bind_lyapunov(py::module_& module) {
 
   module.def(
       "lyapunov_relative_residual",
-      [](py::handle A, py::handle Q, py::handle X) {
+      [](py::object A, py::object Q, py::object X) {
         const Eigen::MatrixXd a = matrix_argument(A, "A");
         const Eigen::Index n = a.rows();
         if (a.cols() != n) throw py::value_error("A must be square");
@@ -60,6 +60,52 @@ void bind_lyapunov(py::module_& module) {
       "||A^T X + X A + Q||_F / (||Q||_F + 2 ||A^T X||_F), the backward-error measure of a "
       "Lyapunov solution.",
       "A"_a, "Q"_a, "X"_a);
+
+  py::class_<control::LyapunovSolver>(
+      module, "LyapunovSolver",
+      "Bartels-Stewart solver for A^T X + X A + Q = 0 that keeps the real Schur form "
+      "A = U T U^T (LAPACK dgees), so that many right-hand sides cost O(n^3) each without "
+      "refactorising A. A is taken as given, unbalanced: on stiff models balance it first (as "
+      "solve_lyapunov does), or the singularity test, relative to max |T|, can reject a "
+      "lambda_i + lambda_j that is small only against the largest eigenvalues.\n\nRaises "
+      "ValueError if A is not square, empty or not finite; beamlqr.NumericalError if the Schur "
+      "iteration does not converge.")
+      .def(py::init([](py::object A) {
+             const Eigen::MatrixXd a = matrix_argument(A, "A");
+             const py::gil_scoped_release release;
+             return control::make_lyapunov_solver(a);
+           }),
+           "A"_a)
+      .def(
+          "solve",
+          [](const control::LyapunovSolver& solver, py::object Q) {
+            const Eigen::MatrixXd q = matrix_argument(Q, "Q", solver.size(), solver.size());
+            const py::gil_scoped_release release;
+            return solver.solve(q);
+          },
+          "X with A^T X + X A + Q = 0 (Q symmetric, n x n).\n\nRaises ValueError on a size "
+          "mismatch; beamlqr.NumericalError if the equation is singular.",
+          "Q"_a)
+      .def(
+          "solve_adjoint",
+          [](const control::LyapunovSolver& solver, py::object Q) {
+            const Eigen::MatrixXd q = matrix_argument(Q, "Q", solver.size(), solver.size());
+            const py::gil_scoped_release release;
+            return solver.solve_adjoint(q);
+          },
+          "X with A X + X A^T + Q = 0, the adjoint equation.", "Q"_a)
+      .def("eigenvalues", &control::LyapunovSolver::eigenvalues,
+           "Eigenvalues of A, read from the diagonal blocks of T.")
+      .def_property_readonly("size", &control::LyapunovSolver::size, "n.")
+      .def_property_readonly("schur_form", &control::LyapunovSolver::schur_form,
+                             "T, upper quasi-triangular.")
+      .def_property_readonly("schur_vectors", &control::LyapunovSolver::schur_vectors,
+                             "U, orthogonal.")
+      .def("inverse_operator_norm_estimate",
+           &control::LyapunovSolver::inverse_operator_norm_estimate,
+           "Estimate (a lower bound) of ||Omega^-1|| = 1/sep(A^T, -A) for Omega(X) = A^T X + "
+           "X A, by the power method on the Schur form.",
+           "iterations"_a = 2);
 
   py::class_<control::StaticGainCost>(module, "StaticGainCost",
                                       "Cost of a static state feedback (static_gain_cost).")
@@ -74,7 +120,7 @@ void bind_lyapunov(py::module_& module) {
 
   module.def(
       "static_gain_cost",
-      [](py::handle A, py::handle B, py::handle Q, py::handle R, py::handle F, py::handle x0) {
+      [](py::object A, py::object B, py::object Q, py::object R, py::object F, py::object x0) {
         const Eigen::MatrixXd a = matrix_argument(A, "A");
         const Eigen::Index n = a.rows();
         const Eigen::MatrixXd b = matrix_argument(B, "B", n);

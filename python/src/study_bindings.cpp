@@ -7,10 +7,10 @@
 
 #include <string>
 
+#include "analytic_options.hpp"
 #include "beamlqr/studies/kernel_study.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"
 #include "bindings.hpp"
-#include "option_names.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -18,26 +18,12 @@ using namespace pybind11::literals;
 namespace beamlqr::python {
 namespace {
 
-using analytic::CostWeighting;
-using analytic::FeedbackKernel;
 using studies::KernelMeasurement;
 using studies::KernelProfiles;
 using studies::KernelStudyResult;
 using studies::KernelStudySpec;
 using studies::KernelTruncation;
 using studies::LqrProblem;
-
-CostWeighting cost_weighting(const std::string& name) {
-  return parse_option<CostWeighting>(
-      name, "cost", {{"state", CostWeighting::State}, {"energy", CostWeighting::Energy}});
-}
-
-FeedbackKernel measured_kernel(const std::string& name) {
-  return parse_option<FeedbackKernel>(name, "kernel",
-                                      {{"paper", FeedbackKernel::Paper},
-                                       {"velocity", FeedbackKernel::Velocity},
-                                       {"position", FeedbackKernel::Position}});
-}
 
 constexpr const char* kMakeLqrProblemDoc =
     R"doc(The paper's LQR problem on the finite element beam, all modes kept, in modal coordinates x = (q, q').
@@ -87,7 +73,7 @@ void bind_studies(py::module_& module) {
              spec.truncation_orders = std::move(truncation_orders);
              spec.diagonal_points = std::move(diagonal_points);
              spec.grid_points = grid_points;
-             spec.cost = cost_weighting(cost);
+             spec.cost = parse_cost_weighting(cost);
              return spec;
            }),
            py::kw_only(), "truncation_orders"_a = defaults.truncation_orders,
@@ -101,7 +87,9 @@ void bind_studies(py::module_& module) {
                      "Uniform grid i / (grid_points - 1) on [0, 1], >= 3.")
       .def_property(
           "cost", [](const KernelStudySpec& spec) { return std::string(to_string(spec.cost)); },
-          [](KernelStudySpec& spec, const std::string& cost) { spec.cost = cost_weighting(cost); },
+          [](KernelStudySpec& spec, const std::string& cost) {
+            spec.cost = parse_cost_weighting(cost);
+          },
           "'state' or 'energy'.")
       .def("validate", &KernelStudySpec::validate,
            "Raises ValueError naming the first bad field and its value.");
@@ -149,7 +137,7 @@ void bind_studies(py::module_& module) {
       .def(
           "of",
           [](const KernelTruncation& t, const std::string& kernel) -> const KernelMeasurement& {
-            return t.of(measured_kernel(kernel));
+            return t.of(parse_feedback_kernel(kernel));
           },
           py::return_value_policy::reference_internal,
           "The measurement of 'paper', 'velocity' or 'position'.", "kernel"_a);
@@ -165,7 +153,9 @@ void bind_studies(py::module_& module) {
 
   py::class_<KernelStudyResult>(module, "KernelStudyResult",
                                 "Every number the kernel study reports.")
-      .def_readonly("spec", &KernelStudyResult::spec)
+      .def_property_readonly(
+          "spec", [](const KernelStudyResult& result) { return result.spec; },
+          "The spec the study ran (a copy).")
       .def_readonly("grid_spacing", &KernelStudyResult::grid_spacing)
       .def_readonly("profiles", &KernelStudyResult::profiles,
                     "In the order of spec.diagonal_points.");

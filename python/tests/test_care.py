@@ -138,6 +138,29 @@ class LyapunovTest(unittest.TestCase):
         reference = scipy.linalg.solve_continuous_lyapunov(A.T, -Q)
         np.testing.assert_allclose(X, reference, rtol=0, atol=64 * n * EPS * np.abs(X).max())
 
+    def test_solver_keeps_the_schur_form_for_many_right_hand_sides(self):
+        rng = np.random.default_rng(3)
+        n = 5
+        A = rng.standard_normal((n, n)) - 3 * n * np.eye(n)  # Hurwitz by diagonal dominance
+        solver = beamlqr.LyapunovSolver(A)
+        self.assertEqual(solver.size, n)
+        U, T = solver.schur_vectors, solver.schur_form
+        # A = U T U^T to the backward error of dgees, a few n eps ||A||.
+        np.testing.assert_allclose(U @ T @ U.T, A, rtol=0, atol=16 * n * EPS * np.abs(A).max())
+        np.testing.assert_allclose(np.sort_complex(solver.eigenvalues()),
+                                   np.sort_complex(np.linalg.eigvals(A)), rtol=0,
+                                   atol=16 * n * EPS * np.abs(A).max())
+        for _ in range(2):
+            Q = rng.standard_normal((n, n))
+            Q = Q + Q.T
+            X = solver.solve(Q)
+            self.assertLessEqual(beamlqr.lyapunov_relative_residual(A, Q, X), 4 * n * EPS)
+            Y = solver.solve_adjoint(Q)
+            self.assertLessEqual(beamlqr.lyapunov_relative_residual(A.T, Q, Y), 4 * n * EPS)
+        self.assertGreater(solver.inverse_operator_norm_estimate(), 0.0)
+        with self.assertRaisesRegex(ValueError, "Q must have 5 rows"):
+            solver.solve(np.eye(4))
+
     def test_static_gain_cost_of_the_lqr_gain_is_p(self):
         A, B, Q, R = double_integrator()
         K, S, _ = beamlqr.lqr(A, B, Q, R)

@@ -86,6 +86,10 @@ class BadInputTableTest(unittest.TestCase):
             beamlqr.solve_care(**problem(), method="newton")
         with self.assertRaises(TypeError):
             beamlqr.solve_care(**problem(), max_iterations=2.5)
+        for flag in ("balance", "estimate_condition"):
+            for value in (None, 0, "yes"):  # only True or False, never a truthy stand-in
+                with self.subTest(flag=flag, value=value), self.assertRaises(TypeError):
+                    beamlqr.solve_care(**problem(), **{flag: value})
         with self.assertRaisesRegex(ValueError, "kernel must be one of"):
             beamlqr.feedback_kernel("sinc", 0.5, 0.5, 5)
         with self.assertRaisesRegex(ValueError, "boundary"):

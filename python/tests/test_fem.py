@@ -44,6 +44,9 @@ class BeamModelTest(unittest.TestCase):
             self.assertTrue(scipy.sparse.issparse(matrix))
             self.assertEqual(matrix.shape, (98, 98))
             self.assertEqual(abs(matrix - matrix.T).max(), 0.0)
+        # The parameters are a copy: changing them cannot leave M and K out of date.
+        model.parameters.elements = 3
+        self.assertEqual(model.parameters.elements, 50)
         cantilever = beamlqr.BeamModel(beamlqr.BeamParameters(elements=4), "clamped-free")
         self.assertEqual(cantilever.free_dofs, 8)
 
