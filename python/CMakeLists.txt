@@ -5,17 +5,20 @@
 
 # NO_EXTRAS: no link-time optimisation of a module whose static libraries are built without
 # it (it would only lengthen the link), no strip (the dev preset keeps debug info).
-pybind11_add_module(beamlqr_python NO_EXTRAS
-  src/module.cpp src/array_arguments.cpp src/analytic_options.cpp src/care_bindings.cpp src/lyapunov_bindings.cpp
-  src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp)
+set(module_sources
+  src/module.cpp src/array_arguments.cpp src/analytic_options.cpp src/care_bindings.cpp
+  src/lyapunov_bindings.cpp src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp)
+pybind11_add_module(beamlqr_python NO_EXTRAS ${module_sources})
 # The import name is `beamlqr`; the target is not, so that it cannot clash with the library's.
 set_target_properties(beamlqr_python PROPERTIES OUTPUT_NAME beamlqr)
 target_link_libraries(beamlqr_python PRIVATE beamlqr::beamlqr beamlqr_warnings)
 target_compile_definitions(beamlqr_python PRIVATE BEAMLQR_VERSION="${PROJECT_VERSION}")
 # GCC 12 at -O2 reports potential null dereferences inside pybind11's own keep-alive
 # bookkeeping (detail::clear_patients, inlined std::unordered_map and std::vector code):
-# false positives in a system header that our flags reach through inlining.
-target_compile_options(beamlqr_python PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
+# false positives in a system header that our flags reach through inlining. Set on the
+# sources, whose options follow beamlqr_warnings' on the command line.
+set_source_files_properties(${module_sources} PROPERTIES
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 # The type stub sits beside the module in the build tree too, so that the tests see the
 # layout of an installed copy.
 add_custom_command(TARGET beamlqr_python POST_BUILD
@@ -54,6 +57,7 @@ add_test(NAME python:readme_example
     -DREADME=${PROJECT_SOURCE_DIR}/README.md
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-example-work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_readme_example.cmake)
+set_tests_properties(python:readme_example PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install)
 
 # The report's Figure 2 regenerated from Python alone (papers/lqr-decentralization/python/).
 add_test(NAME python:kernel_figure2_example

@@ -100,6 +100,8 @@ if(NOT BEAMLQR_SANITIZE)
       -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
       -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  # cmake --install writes the build tree's install_manifest.txt: one install at a time.
+  set_tests_properties(consumer_find_package PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install)
 endif()
 
 # The report (papers/lqr-decentralization) and the README may only show figures that the
