@@ -119,7 +119,7 @@ class LqrTest(unittest.TestCase):
 
 class LyapunovTest(unittest.TestCase):
     def test_scalar_closed_form(self):
-        # -2 a x + q = 0 ... A^T X + X A + Q = 0 with A = -a: X = q / (2a).
+        # A^T X + X A + Q = 0 with A = -2, Q = 3 is -4 X + 3 = 0: X = 3/4.
         X = beamlqr.solve_lyapunov(np.array([[-2.0]]), np.array([[3.0]]))
         self.assertAlmostEqual(X[0, 0], 0.75, delta=4 * EPS)
 
