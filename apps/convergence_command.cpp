@@ -18,6 +18,7 @@
 #include "beamlqr/studies/kernel_width_study.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -34,6 +35,7 @@ struct ConvergenceOptions {
   int width_elements = 320;
   int width_grid = 10001;
   double max_memory_gib = kDefaultMaxMemoryGib;
+  bool quiet = false;
   std::string out;
 };
 
@@ -195,22 +197,29 @@ void write_width(io::AtomicOutputDirectory& out, const studies::KernelWidthResul
 void run_convergence(const ConvergenceOptions& options) {
   const ConvergenceSpecs specs = make_specs(options);
   io::AtomicOutputDirectory out(options.out);
+  Progress progress("convergence", options.quiet);
+  progress.step("FEM kernels on " + std::to_string(specs.convergence.elements.size()) +
+                " meshes against the PDE kernels (1/2)");
   const studies::KernelConvergenceResult convergence =
       studies::run_kernel_convergence_study(specs.convergence);
+  progress.step("feedback width over " + std::to_string(specs.width.control_weights.size()) +
+                " control weights (2/2)");
   const studies::KernelWidthResult width = studies::run_kernel_width_study(specs.width);
+  progress.step("writing " + options.out);
   nlohmann::json summary = {{"study", "convergence"},
                             {"units", "normalised beam: unit length, EI = rho A = 1"}};
   write_convergence(out, convergence, summary);
   write_width(out, width, summary);
   write_summary(out, summary);
   out.commit();
+  progress.clear();
   std::cout << "convergence: " << convergence.series.size() << " kernel series and "
             << width.samples.size() << " control weights written to " << options.out << "\n";
 }
 
 }  // namespace
 
-void add_convergence_command(CLI::App& app) {
+void add_convergence_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<ConvergenceOptions>();
   CLI::App* sub = app.add_subcommand(
       "convergence",
@@ -235,9 +244,10 @@ void add_convergence_command(CLI::App& app) {
       ->capture_default_str()
       ->transform(decimal_integer());
   add_max_memory_option(sub, options->max_memory_gib);
+  add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();
-  sub->callback([options] { run_convergence(*options); });
+  sub->callback([options, &chosen] { chosen = [options] { run_convergence(*options); }; });
 }
 
 }  // namespace beamlqr::cli

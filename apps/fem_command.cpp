@@ -2,6 +2,7 @@
 // cross-validated against the analytic spectra and modes (eqs. 7-8), the study of
 // studies/fem_validation_study.hpp. This file parses the options into a FemValidationSpec,
 // runs it and writes the result.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,6 +15,8 @@
 #include "beamlqr/studies/fem_validation_study.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "memory_estimate.hpp"
+#include "progress.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -24,6 +27,8 @@ struct FemOptions {
   std::string modes = "all";
   std::string convergence = "5,10,20,40,80,160";
   int convergence_modes = 5;
+  double max_memory_gib = kDefaultMaxMemoryGib;
+  bool quiet = false;
   std::string out;
 };
 
@@ -45,6 +50,23 @@ studies::FemValidationSpec make_spec(const FemOptions& options) {
   return spec;
 }
 
+// Bytes at the peak: the dense modal solve of the main mesh (stiffness, its Cholesky factor,
+// the reduced mass, the eigensolver's vectors and workspace, the kept shapes; 2 (N_e + 1)
+// DOFs at most), alive while the largest convergence mesh is solved, and the tables.
+double memory_estimate(const studies::FemValidationSpec& spec) {
+  constexpr double kDenseMatrices = 6.0;
+  const auto dofs = [](int elements) { return 2.0 * (elements + 1.0); };
+  const int elements = spec.parameters.elements;
+  const int largest =
+      *std::max_element(spec.convergence_elements.begin(), spec.convergence_elements.end());
+  const double overlay_rows = studies::kFemOverlaySamplesPerElement * (elements + 1.0);
+  const double overlay_columns = 1.0 + 2.0 * studies::kFemOverlayModes;
+  return dense_matrices_bytes(kDenseMatrices, dofs(elements)) +
+         dense_matrices_bytes(kDenseMatrices, dofs(largest)) +
+         csv_table_bytes(dofs(elements), 5.0) +
+         (sizeof(double) * overlay_rows + csv_table_bytes(overlay_rows, 1.0)) * overlay_columns;
+}
+
 std::vector<double> to_vector(const Eigen::VectorXd& values) {
   return {values.data(), values.data() + values.size()};
 }
@@ -52,9 +74,15 @@ std::vector<double> to_vector(const Eigen::VectorXd& values) {
 void run_fem(const FemOptions& options) {
   require(!options.out.empty(), "fem: --out DIR is required");
   const studies::FemValidationSpec requested = make_spec(options);
+  // The estimate first: a mesh far too large is refused with what it would need.
+  require_memory(memory_estimate(requested), options.max_memory_gib, "fem");
   requested.validate();
   io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
+  Progress progress("fem", options.quiet);
+  progress.step("modal solves of " + std::to_string(requested.convergence_elements.size() + 1) +
+                " meshes");
   const studies::FemValidationResult result = studies::run_fem_validation_study(requested);
+  progress.step("writing " + options.out);
   const studies::FemValidationSpec& spec = result.spec;
   const fem::BeamParameters& parameters = spec.parameters;
   const char* bc_name = fem::to_string(spec.boundary_condition);
@@ -116,6 +144,7 @@ void run_fem(const FemOptions& options) {
                  {"convergence_order", to_vector(result.convergence_order)},
                  {"mac", to_vector(result.mac)}});
   out.commit();
+  progress.clear();
 
   std::cout << "fem: " << bc_name << ", " << parameters.elements << " elements, "
             << result.omega_fem.size() << " modes\n"
@@ -132,7 +161,7 @@ void run_fem(const FemOptions& options) {
 
 }  // namespace
 
-void add_fem_command(CLI::App& app) {
+void add_fem_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<FemOptions>();
   CLI::App* sub = app.add_subcommand(
       "fem", "Finite element beam (paper eqs. 33-35) cross-validated against the analytic one");
@@ -146,11 +175,13 @@ void add_fem_command(CLI::App& app) {
   sub->add_option("--convergence-modes", options->convergence_modes,
                   "modes whose convergence order is fitted (default 5)")
       ->transform(decimal_integer());
+  add_max_memory_option(sub, options->max_memory_gib);
+  add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out,
                   "write frequencies.csv, convergence.csv, convergence_order.csv, mac.csv "
                   "(clamped-clamped), mode_shapes.csv and summary.json into this folder")
       ->required();
-  sub->callback([options] { run_fem(*options); });
+  sub->callback([options, &chosen] { chosen = [options] { run_fem(*options); }; });
 }
 
 }  // namespace beamlqr::cli

@@ -15,6 +15,8 @@
 #include "beamlqr/studies/kernel_study.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "memory_estimate.hpp"
+#include "progress.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -28,22 +30,22 @@ struct KernelOptions {
   int grid = 1001;
   std::string cost = "state";
   double max_memory_gib = kDefaultMaxMemoryGib;
+  bool quiet = false;
   std::string out;
 };
 
 // Bytes at the peak: one mode table (and a column block of it), every profile of the
-// result, and the largest profile CSV as cells and as text.
+// result, and the largest profile CSV.
 double memory_estimate(const studies::KernelStudySpec& spec) {
   const double points = spec.grid_points + 1.0;  // x0 may be inserted into the grid
   const double orders = static_cast<double>(spec.truncation_orders.size());
   const double max_ntr =
       *std::max_element(spec.truncation_orders.begin(), spec.truncation_orders.end());
-  const double profiles = static_cast<double>(spec.diagonal_points.size()) * orders * 2.0 *
-                          studies::kKernelStudyKernels.size() * points;
-  const double csv_cells = (2.0 * studies::kKernelStudyKernels.size() * orders + 2.0) * points;
-  constexpr double kCsvTextBytes = 25.0;  // a shortest round-trip double and its comma
+  const double kernels = static_cast<double>(studies::kKernelStudyKernels.size());
+  const double profiles =
+      static_cast<double>(spec.diagonal_points.size()) * orders * 2.0 * kernels * points;
   return 2.0 * sizeof(double) * points * max_ntr + sizeof(double) * profiles +
-         (sizeof(io::CsvCell) + kCsvTextBytes) * csv_cells;
+         csv_table_bytes(points, 2.0 * kernels * orders + 2.0);
 }
 
 studies::KernelStudySpec make_spec(const KernelOptions& options) {
@@ -103,7 +105,12 @@ void run_kernel(const KernelOptions& options) {
   requested.validate();
   require_memory(memory_estimate(requested), options.max_memory_gib, "kernel");
   io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
+  Progress progress("kernel", options.quiet);
+  progress.step("computing the kernels of " + std::to_string(requested.truncation_orders.size()) +
+                " truncation orders at " + std::to_string(requested.diagonal_points.size()) +
+                " points");
   const studies::KernelStudyResult result = studies::run_kernel_study(requested);
+  progress.step("writing " + options.out);
   const studies::KernelStudySpec& spec = result.spec;
   const char* cost_name = analytic::to_string(spec.cost);
 
@@ -203,12 +210,13 @@ void run_kernel(const KernelOptions& options) {
        {"profile_files", profile_files},
        {"kernels", kernels}});
   out.commit();
+  progress.clear();
   std::cout << stdout_table.to_string();
 }
 
 }  // namespace
 
-void add_kernel_command(CLI::App& app) {
+void add_kernel_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<KernelOptions>();
   CLI::App* sub = app.add_subcommand(
       "kernel",
@@ -226,10 +234,11 @@ void add_kernel_command(CLI::App& app) {
                   "|u|^2")
       ->capture_default_str();
   add_max_memory_option(sub, options->max_memory_gib);
+  add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out,
                   "write profiles_x0_*.csv, metrics.csv and summary.json into this folder")
       ->required();
-  sub->callback([options] { run_kernel(*options); });
+  sub->callback([options, &chosen] { chosen = [options] { run_kernel(*options); }; });
 }
 
 }  // namespace beamlqr::cli

@@ -16,6 +16,8 @@
 #include "beamlqr/studies/locality_study.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "memory_estimate.hpp"
+#include "progress.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -28,6 +30,8 @@ struct LocalityOptions {
   std::string half_widths = "0,1,2,4,8,16,32";
   std::string cases;  // all unless given
   bool cases_given = false;
+  double max_memory_gib = kDefaultMaxMemoryGib;
+  bool quiet = false;
   std::string out;
 };
 
@@ -72,14 +76,45 @@ studies::LocalityStudySpec make_spec(const LocalityOptions& options) {
   return spec;
 }
 
+// Bytes at the peak: the dense LQR of the largest mesh (the case x mesh runs come one after
+// another, only their rows are kept) and the bands table.
+double memory_estimate(const studies::LocalityStudySpec& spec) {
+  constexpr double kBandColumns = 12.0;
+  const double runs = static_cast<double>(spec.cases.size() * spec.elements.size());
+  return dense_lqr_bytes(*std::max_element(spec.elements.begin(), spec.elements.end())) +
+         csv_table_bytes(runs * static_cast<double>(spec.half_widths.size()), kBandColumns);
+}
+
+// The study's rows, one case x mesh run at a time (in the study's order) so that the progress
+// line can name each.
+std::vector<studies::LocalityRow> run_with_progress(const studies::LocalityStudySpec& spec,
+                                                    Progress& progress) {
+  const std::size_t runs = spec.cases.size() * spec.elements.size();
+  std::vector<studies::LocalityRow> rows;
+  studies::LocalityStudySpec one = spec;
+  for (const studies::LocalityCase& locality_case : spec.cases) {
+    for (const int elements : spec.elements) {
+      progress.step(locality_case.name + ", " + std::to_string(elements) + " elements (" +
+                    std::to_string(rows.size() + 1) + "/" + std::to_string(runs) + ")");
+      one.cases = {locality_case};
+      one.elements = {elements};
+      rows.push_back(std::move(studies::run_locality_study(one).front()));
+    }
+  }
+  return rows;
+}
+
 nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
 void run_locality(const LocalityOptions& options) {
   const studies::LocalityStudySpec spec = make_spec(options);
+  require_memory(memory_estimate(spec), options.max_memory_gib, "locality");
   io::AtomicOutputDirectory out(options.out);
-  const std::vector<studies::LocalityRow> rows = studies::run_locality_study(spec);
+  Progress progress("locality", options.quiet);
+  const std::vector<studies::LocalityRow> rows = run_with_progress(spec, progress);
+  progress.step("writing " + options.out);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto finite = [nan](double value) { return std::isfinite(value) ? value : nan; };
@@ -132,13 +167,14 @@ void run_locality(const LocalityOptions& options) {
   out.write("locality_gains.csv", gains.to_string());
   write_summary(out, {{"study", "locality"}, {"rows", summary_rows}});
   out.commit();
+  progress.clear();
   std::cout << "locality: " << rows.size() << " case x mesh runs written to " << options.out
             << "\n";
 }
 
 }  // namespace
 
-void add_locality_command(CLI::App& app) {
+void add_locality_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<LocalityOptions>();
   CLI::App* sub = app.add_subcommand(
       "locality",
@@ -152,11 +188,13 @@ void add_locality_command(CLI::App& app) {
       sub->add_option("--cases", options->cases,
                       "cost/layout cases (default all): paper/nodal, paper/point, l2/nodal, "
                       "l2/field, energy/nodal, energy/field");
+  add_max_memory_option(sub, options->max_memory_gib);
+  add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();
-  sub->callback([options, cases] {
+  sub->callback([options, cases, &chosen] {
     options->cases_given = cases->count() > 0;
-    run_locality(*options);
+    chosen = [options] { run_locality(*options); };
   });
 }
 

@@ -28,6 +28,8 @@
 #include "beamlqr/studies/nodal_gains.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "memory_estimate.hpp"
+#include "progress.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -54,20 +56,20 @@ struct LqrOptions {
   std::string normalization = "mass";
   double saturation = std::numeric_limits<double>::infinity();
   double max_memory_gib = kDefaultMaxMemoryGib;
+  bool quiet = false;
   std::string out;
 };
 
-// Bytes at the peak: the dense Hamiltonian's factorizations, and the closed, open and
-// saturated responses (states, inputs and nodal deflection at every sample) with their CSVs.
+// Bytes at the peak: the dense LQR, and the closed, open and saturated responses (states,
+// inputs and nodal deflection at every sample) with their CSVs of ~20 columns.
 double memory_estimate(const LqrOptions &options) {
-  const double states = 4.0 * (options.elements + 1);  // w and w' at every node, and rates
+  const double states = 4.0 * (options.elements + 1);
   const double nodes = options.elements + 1.0;
-  constexpr double kHamiltonianWorkspaces = 12.0;  // Schur form, basis, reordering, refinement
   constexpr double kResponses = 3.0;
-  constexpr double kCsvBytesPerSample = 20.0 * 65.0;  // ~20 cells of a CsvCell and its text
-  return sizeof(double) * (kHamiltonianWorkspaces * 4.0 * states * states +
-                           kResponses * options.samples * (2.0 * states + nodes)) +
-         kCsvBytesPerSample * options.samples;
+  constexpr double kCsvColumns = 20.0;
+  return dense_lqr_bytes(options.elements) +
+         sizeof(double) * kResponses * options.samples * (2.0 * states + nodes) +
+         csv_table_bytes(options.samples, kCsvColumns);
 }
 
 control::CareMethod parse_method(const std::string &text) {
@@ -423,7 +425,13 @@ void run_lqr(const LqrOptions &options) {
   const studies::LqrStudySpec spec = make_spec(options);
   require_memory(memory_estimate(options), options.max_memory_gib, "lqr");
   io::AtomicOutputDirectory out(options.out);
+  Progress progress("lqr", options.quiet);
+  progress.step(std::string("Riccati equation, responses") +
+                (spec.saturation_limit < std::numeric_limits<double>::infinity()
+                     ? " and the saturated simulation"
+                     : ""));
   const studies::LqrStudyResult result = studies::run_lqr_study(spec);
+  progress.step("writing " + options.out);
   nlohmann::json summary = summarize(options, spec, result);
   if (result.collocated) write_collocated(out, result, summary);
   write_response(out, result);
@@ -433,6 +441,7 @@ void run_lqr(const LqrOptions &options) {
   if (!result.bands.empty()) summary["band_tradeoff"] = write_band_tradeoff(out, result.bands);
   write_summary(out, summary);
   out.commit();
+  progress.clear();
   std::cout << options.scenario << ", " << options.elements << " elements, "
             << studies::to_string(spec.setup.cost) << " cost: J = " << result.J
             << (result.collocated
@@ -447,7 +456,7 @@ void run_lqr(const LqrOptions &options) {
 
 }  // namespace
 
-void add_lqr_command(CLI::App &app) {
+void add_lqr_command(CLI::App &app, CommandRun &chosen) {
   auto options = std::make_shared<LqrOptions>();
   CLI::App *sub = app.add_subcommand("lqr",
                                      "Control studies of the finite element beam "
@@ -498,11 +507,12 @@ void add_lqr_command(CLI::App &app) {
                   "over the "
                   "horizon (slow: the explicit stepper is limited by omega_max)");
   add_max_memory_option(sub, options->max_memory_gib);
+  add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();
-  sub->callback([options, actuators] {
+  sub->callback([options, actuators, &chosen] {
     options->actuators_given = actuators->count() > 0;
-    run_lqr(*options);
+    chosen = [options] { run_lqr(*options); };
   });
 }
 

@@ -9,43 +9,22 @@
 
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/io/atomic_output_directory.hpp"
-#include "commands.hpp"
+#include "command_line.hpp"
 
 namespace {
 
-// No option takes an empty value: "--q ''" or "--q=" is a mistake, not the default.
-void reject_empty_values(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.empty())
-      throw std::invalid_argument(std::string("empty value") +
-                                  (i > 1 ? std::string(" for ") + argv[i - 1] : std::string()));
-    if (arg.rfind("--", 0) == 0 && arg.back() == '=')
-      throw std::invalid_argument("empty value for " + arg.substr(0, arg.size() - 1));
-  }
-}
-
+// Parse, then run the chosen subcommand (which computes and writes its output), then check
+// that standard output took everything.
 int run(int argc, char** argv) {
-  CLI::App app{
-      "beamlqr: LQR decentralization of a clamped-clamped Euler-Bernoulli beam.\n"
-      "Each subcommand documents itself with --help; defaults are the seed paper's values."};
-  app.require_subcommand(1, 1);
-  app.set_version_flag("--version", std::string(BEAMLQR_VERSION));
-  beamlqr::cli::add_roots_command(app);
-  beamlqr::cli::add_kernel_command(app);
-  beamlqr::cli::add_fem_command(app);
-  beamlqr::cli::add_lqr_command(app);
-  beamlqr::cli::add_locality_command(app);
-  beamlqr::cli::add_convergence_command(app);
-
+  beamlqr::cli::CommandLine command_line;
   try {
-    reject_empty_values(argc, argv);
-    app.parse(argc, argv);
+    const beamlqr::cli::CommandRun chosen = command_line.parse(argc, argv);
+    chosen();
     // Lost standard output (a full disk, a write error) is an output error too.
     std::cout.flush();
     if (!std::cout) throw beamlqr::OutputError("cannot write to standard output");
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    if (e.get_exit_code() == 0) return command_line.exit(e);  // --help, --version
     std::cerr << "beamlqr: error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {

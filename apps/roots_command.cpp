@@ -11,16 +11,30 @@
 #include "beamlqr/io/number_format.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "memory_estimate.hpp"
+#include "progress.hpp"
 
 namespace beamlqr::cli {
 namespace {
 
 struct RootsOptions {
   int count = 10;
+  double max_memory_gib = kDefaultMaxMemoryGib;
+  bool quiet = false;
   std::string out;
 };
 
+// Bytes at the peak: the roots and sigmas, and the table of four columns as cells and as
+// text; the summary's JSON, built once that text is gone, takes less than it.
+double memory_estimate(const RootsOptions& options) {
+  const double count = options.count;
+  return 2.0 * sizeof(double) * count + csv_table_bytes(count, 4.0);
+}
+
 void run_roots(const RootsOptions& options) {
+  require_memory(memory_estimate(options), options.max_memory_gib, "roots");
+  Progress progress("roots", options.quiet);
+  progress.step("finding " + std::to_string(options.count) + " roots");
   const std::vector<double> roots = analytic::clamped_clamped_roots(options.count);
   std::vector<double> sigmas;
   io::CsvTable table({"n", "k_n", "sigma_n", "omega_n"});
@@ -30,6 +44,7 @@ void run_roots(const RootsOptions& options) {
   }
   if (!options.out.empty()) {
     io::AtomicOutputDirectory out(options.out);
+    progress.step("writing " + options.out);
     out.write("roots.csv", table.to_string());
     write_summary(out, {{"study", "roots"},
                         {"units", "normalised beam: unit length, EI = rho A = 1; omega_n = k_n^2"},
@@ -38,12 +53,13 @@ void run_roots(const RootsOptions& options) {
                         {"sigma", sigmas}});
     out.commit();
   }
+  progress.clear();
   std::cout << table.to_string();
 }
 
 }  // namespace
 
-void add_roots_command(CLI::App& app) {
+void add_roots_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<RootsOptions>();
   CLI::App* sub = app.add_subcommand(
       "roots", "Roots k_n of cos k cosh k = 1 (paper eq. 8) and sigma_n of eq. 7");
@@ -51,8 +67,10 @@ void add_roots_command(CLI::App& app) {
       ->transform(decimal_integer())
       ->required()
       ->check(CLI::Range(1, 10'000'000));
+  add_max_memory_option(sub, options->max_memory_gib);
+  add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write roots.csv and summary.json into this folder");
-  sub->callback([options] { run_roots(*options); });
+  sub->callback([options, &chosen] { chosen = [options] { run_roots(*options); }; });
 }
 
 }  // namespace beamlqr::cli

@@ -95,8 +95,23 @@ const std::vector<BadInput> kBadInputs = {
     // Resource limits, refused before allocating.
     {"kernel --grid 50000 --ntr $(seq -s, 1000)", "GiB of memory"},
     {"lqr --elements 400 --samples 100000", "GiB of memory"},
-    {"fem --elements 100000", "outside 1..2000"},
     {"kernel --grid 2001 --max-memory 0", "--max-memory"},
+    // Every command estimates its memory from its options and names the estimate.
+    {"fem --elements 16777216", "fem: needs an estimated"},
+    {"fem --elements 100000", "fem: needs an estimated"},
+    {"fem --elements 2000 --max-memory 0.1", "fem: needs an estimated"},
+    {"fem --convergence 5,2000 --max-memory 0.1", "fem: needs an estimated"},
+    {"fem --elements 3000", "outside 1..2000"},  // within memory, beyond the dense solver
+    {"fem --max-memory -1", "--max-memory"},
+    {"roots --count 10000000 --max-memory 0.5", "roots: needs an estimated"},
+    {"roots --count 3 --max-memory 0", "--max-memory"},
+    {"locality --elements 400 --max-memory 0.1", "locality: needs an estimated"},
+    {"locality --elements 50,400 --cases paper/nodal --max-memory 0.1",
+     "locality: needs an estimated"},
+    {"locality --max-memory abc", "--max-memory"},
+    {"lqr --elements 400 --max-memory 0.1", "lqr: needs an estimated"},
+    {"kernel --grid 100001 --ntr 100 --max-memory 0.1", "kernel: needs an estimated"},
+    {"convergence --width-grid 100000001", "the run needs about"},
 };
 
 }  // namespace

@@ -1,0 +1,29 @@
+#include "memory_estimate.hpp"
+
+#include <vector>
+
+#include "beamlqr/io/csv_table.hpp"
+
+namespace beamlqr::cli {
+namespace {
+
+constexpr double kCsvTextBytes = 25.0;  // a shortest round-trip double and its comma
+
+}  // namespace
+
+double csv_table_bytes(double rows, double columns) {
+  const double cells = rows * (sizeof(std::vector<io::CsvCell>) + columns * sizeof(io::CsvCell));
+  return cells + 2.0 * kCsvTextBytes * rows * columns;
+}
+
+double dense_matrices_bytes(double count, double order) {
+  return count * sizeof(double) * order * order;
+}
+
+double dense_lqr_bytes(double elements) {
+  const double states = 4.0 * (elements + 1.0);  // w and w' at every node, and their rates
+  constexpr double kHamiltonianWorkspaces = 12.0;  // Schur form, basis, reordering, refinement
+  return dense_matrices_bytes(kHamiltonianWorkspaces, 2.0 * states);
+}
+
+}  // namespace beamlqr::cli

@@ -1,0 +1,21 @@
+#pragma once
+/// @file
+/// Estimates of the memory a command's largest allocations take, in bytes, computed from its
+/// options before anything is allocated; require_memory (cli_support.hpp) compares them with
+/// --max-memory. Each is an upper estimate of the peak, not a measurement.
+
+namespace beamlqr::cli {
+
+/// A CSV table of `rows` x `columns` numbers, held as cells and rendered as text (the
+/// rendering and its copy in the stream).
+[[nodiscard]] double csv_table_bytes(double rows, double columns);
+
+/// `count` dense matrices of order `order`.
+[[nodiscard]] double dense_matrices_bytes(double count, double order);
+
+/// The dense LQR of the finite element beam with `elements` elements (4 (N_e + 1) states at
+/// most): the Hamiltonian of twice that order and the workspaces of its Schur form,
+/// reordering and refinement.
+[[nodiscard]] double dense_lqr_bytes(double elements);
+
+}  // namespace beamlqr::cli
