@@ -6,6 +6,7 @@ option(BEAMLQR_BUILD_APPS "Build the beamlqr command line" ON)
 option(BEAMLQR_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(BEAMLQR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
 option(BEAMLQR_SANITIZE "Instrument every target with AddressSanitizer and UBSan" OFF)
+option(BEAMLQR_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(BeamlqrDependencies)
@@ -14,6 +15,17 @@ include(BeamlqrWarnings)
 if(BEAMLQR_SANITIZE)
   # Directory-scoped, so it reaches our targets only, never the toolchain-wide flags.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(BEAMLQR_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BEAMLQR_BUILD_FUZZERS needs clang for libFuzzer, got "
+                        "${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for the fuzzer and the sanitizers on every target of this build, as above.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
@@ -28,4 +40,7 @@ if(BEAMLQR_BUILD_TESTS)
 endif()
 if(BEAMLQR_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(BEAMLQR_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
