@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/io/number_format.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -35,6 +36,28 @@ std::string decimal_int_problem(const std::string& text, int& value) {
   return {};
 }
 
+// The option `name` of `sub` read by parse_number, then checked by `check` (if any).
+template <typename Value>
+CLI::Option* add_parsed_real(CLI::App* sub, const std::string& name, Value& value,
+                             const std::string& description,
+                             void (*check)(double, const std::string&, const std::string&)) {
+  const std::string what = sub->get_name() + " " + name;
+  return sub
+      ->add_option_function<std::string>(
+          name,
+          [&value, what, check](const std::string& text) {
+            const double parsed = parse_number(text, what);
+            if (check != nullptr) check(parsed, text, what);
+            value = parsed;
+          },
+          description)
+      ->type_name("REAL");
+}
+
+void require_positive(double value, const std::string& text, const std::string& what) {
+  require(value > 0.0, what + ": '" + text + "' is not positive");
+}
+
 }  // namespace
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -58,6 +81,19 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   std::vector<double> values;
   for (const std::string& part : parts) values.push_back(parse_number(part, what));
   return values;
+}
+
+CLI::Option* add_real_option(CLI::App* sub, const std::string& name, double& value,
+                             const std::string& description) {
+  CLI::Option* option = add_parsed_real(sub, name, value, description, nullptr);
+  // An infinite default ("no limit") cannot be typed: the help shows none.
+  if (std::isfinite(value)) option->default_str(io::format_double(value));
+  return option;
+}
+
+CLI::Option* add_real_option(CLI::App* sub, const std::string& name, std::optional<double>& value,
+                             const std::string& description) {
+  return add_parsed_real(sub, name, value, description, nullptr);
 }
 
 int parse_decimal_int(const std::string& text, const std::string& what) {
@@ -92,10 +128,9 @@ std::vector<int> parse_positive_int_list(const std::string& text, const std::str
 
 void add_max_memory_option(CLI::App* sub, double& limit_gib) {
   limit_gib = kDefaultMaxMemoryGib;
-  sub->add_option("--max-memory", limit_gib,
-                  "refuse a run whose estimated memory exceeds this many GiB")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_parsed_real(sub, "--max-memory", limit_gib,
+                  "refuse a run whose estimated memory exceeds this many GiB", require_positive)
+      ->default_str(io::format_double(limit_gib));
 }
 
 void require_memory(double estimate_bytes, double limit_gib, const std::string& what) {

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,15 @@ namespace beamlqr::cli {
 /// @throws std::invalid_argument on an empty list or a malformed entry.
 [[nodiscard]] std::vector<double> parse_number_list(const std::string& text,
                                                     const std::string& what);
+
+/// Adds the real option `name` to `sub`, read by parse_number into `value`: a decimal or a
+/// fraction p/q, correctly rounded. Hex floats ("0x1p3"), "inf", "nan" and spaces, which
+/// CLI11's own conversion accepts, are errors, as in every list option.
+CLI::Option* add_real_option(CLI::App* sub, const std::string& name, double& value,
+                             const std::string& description);
+/// As above, for an option whose absence means "the scenario's default".
+CLI::Option* add_real_option(CLI::App* sub, const std::string& name, std::optional<double>& value,
+                             const std::string& description);
 
 /// Parses a decimal integer: an optional '-' and digits only (no '+', spaces, or the octal,
 /// hex and binary prefixes CLI11's own conversion accepts: "010" is ten).
@@ -38,7 +48,8 @@ namespace beamlqr::cli {
 /// Memory a run may use unless --max-memory says otherwise, GiB.
 inline constexpr double kDefaultMaxMemoryGib = 4.0;
 
-/// Adds `--max-memory GIB` (default kDefaultMaxMemoryGib) to `sub`, bound to `limit_gib`.
+/// Adds `--max-memory GIB` (default kDefaultMaxMemoryGib, a positive real option) to `sub`,
+/// bound to `limit_gib`.
 void add_max_memory_option(CLI::App* sub, double& limit_gib);
 
 /// Refuses a run whose estimated memory exceeds the limit, before anything is allocated.

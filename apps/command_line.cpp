@@ -21,8 +21,9 @@ void reject_empty_values(int argc, const char* const* argv) {
 }  // namespace
 
 CommandLine::CommandLine()
-    : app_("beamlqr: LQR decentralization of a clamped-clamped Euler-Bernoulli beam.\n"
-           "Each subcommand documents itself with --help; defaults are the seed paper's values.") {
+    : app_(
+          "beamlqr: LQR decentralization of a clamped-clamped Euler-Bernoulli beam.\n"
+          "Each subcommand documents itself with --help; defaults are the seed paper's values.") {
   app_.require_subcommand(1, 1);
   app_.set_version_flag("--version", std::string(BEAMLQR_VERSION));
   add_roots_command(app_, chosen_);

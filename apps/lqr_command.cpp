@@ -485,16 +485,16 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
       ->check(CLI::Range(3, kMaxElements));
   sub->add_option("--method", options->method, "CARE method: schur | sign-function | doubling")
       ->capture_default_str();
-  sub->add_option("--q", options->velocity_weight,
+  add_real_option(sub, "--q", options->velocity_weight,
                   "velocity weight w in Q = diag(I, w I) (default: 0.01 "
                   "distributed, 0.1 point)");
-  sub->add_option("--r", options->input_weight,
+  add_real_option(sub, "--r", options->input_weight,
                   "input weight r in R = r I (default: 0.01 distributed, 0.1 point)");
   CLI::Option *actuators =
       sub->add_option("--actuators", options->actuators,
                       "point force positions as fractions of L in (0, 1), e.g. 1/3,1/2,2/3")
           ->capture_default_str();
-  sub->add_option("--horizon", options->horizon, "simulated time, s")->capture_default_str();
+  add_real_option(sub, "--horizon", options->horizon, "simulated time, s");
   sub->add_option("--samples", options->samples, "output times of the response")
       ->transform(decimal_integer())
       ->capture_default_str()
@@ -502,7 +502,7 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
   sub->add_option("--normalization", options->normalization,
                   "modal normalisation of x = (q_m, q_m'): mass | unit-max")
       ->capture_default_str();
-  sub->add_option("--saturation", options->saturation,
+  add_real_option(sub, "--saturation", options->saturation,
                   "actuator limit (N or N m): also simulate u = sat(-F x) with GSL rk8pd "
                   "over the "
                   "horizon (slow: the explicit stepper is limited by omega_max)");

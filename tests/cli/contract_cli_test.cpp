@@ -81,6 +81,14 @@ const std::vector<BadInput> kBadInputs = {
     {"fem --elements 1e2", "not a decimal integer"},
     {"lqr --samples 0x10", "not a decimal integer"},
     {"kernel --ntr 0x5", "not a decimal integer"},
+    // Real options are decimal (or p/q) too: no hex floats, inf, nan or spaces.
+    {"lqr --horizon 0x1p3", "lqr --horizon: '0x1p3' is not a number"},
+    {"lqr --q 0x1p-3", "lqr --q: '0x1p-3' is not a number"},
+    {"lqr --r nan", "lqr --r: 'nan' is not a number"},
+    {"lqr --saturation inf", "lqr --saturation: 'inf' is not a number"},
+    {"lqr --horizon ' 2'", "is not a number"},
+    {"lqr --horizon 1e400", "is not a number"},
+    {"kernel --max-memory 0x1p3", "kernel --max-memory: '0x1p3' is not a number"},
     // No empty values.
     {"lqr --q ''", "empty value for --q"},
     {"lqr --r=", "empty value for --r"},
@@ -148,6 +156,18 @@ TEST_CASE("integers are decimal: a leading zero is not octal", "[cli][contract]"
     CHECK(result.status == 0);
     CHECK(line_count(result.out) == 1 + std::stoi(count));
   }
+}
+
+TEST_CASE("real options are read as decimals or fractions p/q", "[cli][contract]") {
+  const fs::path dir = fresh_temp_dir("contract-real");
+  const CommandResult result =
+      run_beamlqr("lqr --elements 3 --samples 2 --horizon 1/8 --q 1e-2 --max-memory 1/2 --out '" +
+                  dir.string() + "'");
+  REQUIRE(result.status == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  CHECK(summary["horizon_s"].get<double>() == 0.125);
+  CHECK(summary["q"].get<double>() == 0.01);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("lost standard output is an error", "[cli][contract]") {

@@ -46,9 +46,12 @@ TerminalRun run_on_terminal(const std::vector<std::string>& args,
   char buffer[4096];
   for (;;) {  // until the child closes the terminal (EIO on Linux) or end of file
     const ssize_t n = ::read(master, buffer, sizeof buffer);
-    if (n > 0) run.terminal.append(buffer, static_cast<std::size_t>(n));
-    else if (n < 0 && errno == EINTR) continue;
-    else break;
+    if (n > 0)
+      run.terminal.append(buffer, static_cast<std::size_t>(n));
+    else if (n < 0 && errno == EINTR)
+      continue;
+    else
+      break;
   }
   ::close(master);
   int raw = 0;
