@@ -29,9 +29,21 @@ class ByteReader {
   double entry() {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     constexpr double kMax = std::numeric_limits<double>::max();
-    static const double kEdgeValues[] = {0.0,   1.0,    -1.0,  0.5,     1e-300, -1e-300,
-                                         1e300, -1e300, 1e150, 1e-150,  kMax,   -kMax,
-                                         kInf,  -kInf,  std::numeric_limits<double>::quiet_NaN(),
+    static const double kEdgeValues[] = {0.0,
+                                         1.0,
+                                         -1.0,
+                                         0.5,
+                                         1e-300,
+                                         -1e-300,
+                                         1e300,
+                                         -1e300,
+                                         1e150,
+                                         1e-150,
+                                         kMax,
+                                         -kMax,
+                                         kInf,
+                                         -kInf,
+                                         std::numeric_limits<double>::quiet_NaN(),
                                          std::numeric_limits<double>::denorm_min()};
     constexpr std::size_t kEdges = sizeof kEdgeValues / sizeof kEdgeValues[0];
     const std::uint8_t selector = byte();
