@@ -100,6 +100,12 @@ TEST_CASE("on a terminal a run names its steps on one line rewritten in place", 
     CHECK_THAT(run.terminal, Catch::Contains(c.step));
     CHECK_THAT(run.terminal, Catch::Contains("\r" + c.args.front() + ": writing " + dir.string()));
     CHECK(bare_carriage_returns(run.terminal) >= 3);  // two steps and the clearing
+    // In place: from this step to the next one's rewrite there is no line break.
+    const std::size_t step = run.terminal.find(c.step);
+    REQUIRE(step != std::string::npos);
+    const std::size_t next = run.terminal.find("\r" + c.args.front() + ": ", step + 1);
+    REQUIRE(next != std::string::npos);
+    CHECK(run.terminal.substr(step, next - step).find('\n') == std::string::npos);
     CHECK(fs::exists(dir / "summary.json"));
     fs::remove_all(dir);
   }
