@@ -428,6 +428,34 @@ TEST_CASE("solve_care reports a missing stabilizing solution", "[care][errors]")
   }
 }
 
+// Found by tests/fuzz/care_input_fuzzer: weights and couplings near the ends of the double
+// range (B ~ 1e48, a coupling ~ 1e173, Q ~ 1e150, R = 1e300) whose solution, finite in the
+// balanced and scaled coordinates, overflows in the caller's. It was returned as Success
+// with infinite entries in P and the gain; it must be reported instead.
+TEST_CASE("solve_care reports a solution that overflows the caller's coordinates",
+          "[care][errors]") {
+  MatrixXd A(3, 3), B(3, 1), Q(3, 3);
+  A << 7.291122019556398e-304, 0.5, 5.41117215742e-312,  //
+      -0.000457763671875, 7.291122019556398e-304, 0.0,   //
+      5.252148727641338e+173, -0.000457763671875, 0.0;
+  B << 0.0, 2.649024683356969e+48, 0.0;
+  Q << 0.0, -3.1551558598498024e-31, 5.678650507663608e-270,  //
+      0.0, 5.933916464425887e-272, 1e+150,                    //
+      -5.2788255588050644e-273, 0.0, 1e+150;
+  Q = (0.5 * (Q + Q.transpose())).eval();
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
+  CAPTURE(beamlqr::control::to_string(method));
+  try {
+    const CareResult result = solve_care(A, B, Q, scalar(1e300), with_method(method));
+    // A result is only acceptable with every entry finite.
+    CHECK(result.P.allFinite());
+    CHECK(result.gain.allFinite());
+  } catch (const NumericalError& error) {
+    CHECK_THAT(error.what(), Catch::Matchers::Contains("overflow"));
+  }
+}
+
 TEST_CASE("care_relative_residual is zero for the exact scalar solution", "[care]") {
   // a = 0, b = 1, q = 4, r = 1: p = 2 exactly.
   CHECK(beamlqr::control::care_relative_residual(scalar(0.0), scalar(1.0), scalar(4.0), scalar(1.0),

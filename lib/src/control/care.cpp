@@ -542,11 +542,26 @@ std::string CareResult::report() const {
   return line.str();
 }
 
+namespace {
+
+// Finite in the balanced and scaled equation, P and the gain can still overflow once the
+// balancing and the weight scaling are undone: that is a failure, never a result (a
+// NumericalError, as a missing stabilizing solution is).
+CareResult representable(CareResult result) {
+  if (!result.P.allFinite() || !result.gain.allFinite())
+    throw NumericalError(
+        "solve_care: the stabilizing solution overflows the double range in the caller's "
+        "coordinates (P or the gain is not finite): rescale the states, Q or R");
+  return result;
+}
+
+}  // namespace
+
 CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::MatrixXd>& B,
                       const Eigen::Ref<const Eigen::MatrixXd>& Q,
                       const Eigen::Ref<const Eigen::MatrixXd>& R, const CareOptions& options) {
-  return solve(A, B, Q, R, nullptr, options);
+  return representable(solve(A, B, Q, R, nullptr, options));
 }
 
 CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -555,7 +570,7 @@ CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::MatrixXd>& R,
                       const Eigen::Ref<const Eigen::MatrixXd>& N, const CareOptions& options) {
   const Matrix cross_term = N;
-  return solve(A, B, Q, R, &cross_term, options);
+  return representable(solve(A, B, Q, R, &cross_term, options));
 }
 
 double care_relative_residual(const Eigen::Ref<const Eigen::MatrixXd>& A,
