@@ -9,6 +9,7 @@ option(BEAMLQR_SANITIZE "Instrument every target with AddressSanitizer and UBSan
 # AUTO builds the Python module when pybind11 and Python3 (Development, NumPy) are found.
 set(BEAMLQR_BUILD_PYTHON AUTO CACHE STRING "Build the Python module: AUTO, ON or OFF")
 set_property(CACHE BEAMLQR_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+option(BEAMLQR_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(BeamlqrDependencies)
@@ -17,6 +18,17 @@ include(BeamlqrWarnings)
 if(BEAMLQR_SANITIZE)
   # Directory-scoped, so it reaches our targets only, never the toolchain-wide flags.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(BEAMLQR_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BEAMLQR_BUILD_FUZZERS needs clang for libFuzzer, got "
+                        "${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for the fuzzer and the sanitizers on every target of this build, as above.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
@@ -36,4 +48,7 @@ endif()
 include(BeamlqrPython)
 if(BEAMLQR_PYTHON_ENABLED)
   add_subdirectory(python)
+endif()
+if(BEAMLQR_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

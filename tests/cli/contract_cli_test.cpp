@@ -81,6 +81,14 @@ const std::vector<BadInput> kBadInputs = {
     {"fem --elements 1e2", "not a decimal integer"},
     {"lqr --samples 0x10", "not a decimal integer"},
     {"kernel --ntr 0x5", "not a decimal integer"},
+    // Real options are decimal (or p/q) too: no hex floats, inf, nan or spaces.
+    {"lqr --horizon 0x1p3", "lqr --horizon: '0x1p3' is not a number"},
+    {"lqr --q 0x1p-3", "lqr --q: '0x1p-3' is not a number"},
+    {"lqr --r nan", "lqr --r: 'nan' is not a number"},
+    {"lqr --saturation inf", "lqr --saturation: 'inf' is not a number"},
+    {"lqr --horizon ' 2'", "is not a number"},
+    {"lqr --horizon 1e400", "is not a number"},
+    {"kernel --max-memory 0x1p3", "kernel --max-memory: '0x1p3' is not a number"},
     // No empty values.
     {"lqr --q ''", "empty value for --q"},
     {"lqr --r=", "empty value for --r"},
@@ -95,8 +103,23 @@ const std::vector<BadInput> kBadInputs = {
     // Resource limits, refused before allocating.
     {"kernel --grid 50000 --ntr $(seq -s, 1000)", "GiB of memory"},
     {"lqr --elements 400 --samples 100000", "GiB of memory"},
-    {"fem --elements 100000", "outside 1..2000"},
     {"kernel --grid 2001 --max-memory 0", "--max-memory"},
+    // Every command estimates its memory from its options and names the estimate.
+    {"fem --elements 16777216", "fem: needs an estimated"},
+    {"fem --elements 100000", "fem: needs an estimated"},
+    {"fem --elements 2000 --max-memory 0.1", "fem: needs an estimated"},
+    {"fem --convergence 5,2000 --max-memory 0.1", "fem: needs an estimated"},
+    {"fem --elements 3000", "outside 1..2000"},  // within memory, beyond the dense solver
+    {"fem --max-memory -1", "--max-memory"},
+    {"roots --count 10000000 --max-memory 0.5", "roots: needs an estimated"},
+    {"roots --count 3 --max-memory 0", "--max-memory"},
+    {"locality --elements 400 --max-memory 0.1", "locality: needs an estimated"},
+    {"locality --elements 50,400 --cases paper/nodal --max-memory 0.1",
+     "locality: needs an estimated"},
+    {"locality --max-memory abc", "--max-memory"},
+    {"lqr --elements 400 --max-memory 0.1", "lqr: needs an estimated"},
+    {"kernel --grid 100001 --ntr 100 --max-memory 0.1", "kernel: needs an estimated"},
+    {"convergence --width-grid 100000001", "the run needs about"},
 };
 
 }  // namespace
@@ -133,6 +156,18 @@ TEST_CASE("integers are decimal: a leading zero is not octal", "[cli][contract]"
     CHECK(result.status == 0);
     CHECK(line_count(result.out) == 1 + std::stoi(count));
   }
+}
+
+TEST_CASE("real options are read as decimals or fractions p/q", "[cli][contract]") {
+  const fs::path dir = fresh_temp_dir("contract-real");
+  const CommandResult result =
+      run_beamlqr("lqr --elements 3 --samples 2 --horizon 1/8 --q 1e-2 --max-memory 1/2 --out '" +
+                  dir.string() + "'");
+  REQUIRE(result.status == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  CHECK(summary["horizon_s"].get<double>() == 0.125);
+  CHECK(summary["q"].get<double>() == 0.01);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("lost standard output is an error", "[cli][contract]") {

@@ -146,8 +146,9 @@ struct CareResult {
 /// @throws beamlqr::NumericalError when no stabilizing solution exists to working precision,
 ///         the message naming the test that showed it: the Hamiltonian's stable eigenvalue
 ///         count, its stable subspace not a graph, or a closed loop with a pole within its
-///         rounding error of the imaginary axis or not provably stable. A diagnostic that
-///         cannot be computed never throws (CareResult::estimate_status).
+///         rounding error of the imaginary axis or not provably stable; also when P or the
+///         gain, finite in the balanced equation, overflows in the caller's coordinates. A
+///         diagnostic that cannot be computed never throws (CareResult::estimate_status).
 [[nodiscard]] CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                     const Eigen::Ref<const Eigen::MatrixXd>& B,
                                     const Eigen::Ref<const Eigen::MatrixXd>& Q,
