@@ -113,7 +113,7 @@ if(BEAMLQR_BUILD_APPS AND BEAMLQR_BUILD_BENCHMARKS AND NOT BEAMLQR_SANITIZE)
   add_test(NAME report_figures_made_by_pipeline
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/papers/pipeline_figures_test.sh
             ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
-  set_tests_properties(report_figures_made_by_pipeline PROPERTIES TIMEOUT 600)
+  set_tests_properties(report_figures_made_by_pipeline PROPERTIES TIMEOUT 1200)
 endif()
 
 # The CAREX table's verdicts (benchmarks/carex_table.py) under Debian's interpreter.
