@@ -3,23 +3,9 @@
 # example, the install layout and the README's PYTHONPATH line are tested together.
 file(REMOVE_RECURSE ${WORK_DIR})
 
-# The README's example is this script, verbatim: it cannot rot.
-file(READ ${EXAMPLE} example)
-file(READ ${README} readme)
-string(FIND "${readme}" "${example}" found)
-if(found EQUAL -1)
-  message(FATAL_ERROR "README.md no longer contains ${EXAMPLE} verbatim")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../../tests/readme_example_steps.cmake)
+require_in_readme(${EXAMPLE} ${README})
 set(prefix ${WORK_DIR}/prefix)
-
-function(run_step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output
-                  ERROR_VARIABLE output)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "Python example step failed: ${ARGN}\n${output}")
-  endif()
-  set(step_output "${output}" PARENT_SCOPE)
-endfunction()
 
 run_step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 set(ENV{PYTHONPATH} ${prefix}/${INSTALL_DIR})
