@@ -5,6 +5,7 @@ add_library(beamlqr_cli_commands STATIC
   cli_support.cpp
   memory_estimate.cpp
   progress.cpp
+  time_estimate.cpp
   roots_command.cpp
   kernel_command.cpp
   fem_command.cpp

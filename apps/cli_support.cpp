@@ -6,6 +6,7 @@
 
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/io/number_format.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -143,7 +144,24 @@ void require_memory(double estimate_bytes, double limit_gib, const std::string& 
   require(estimate_bytes <= limit_gib * kGib, message.str());
 }
 
-void write_summary(io::AtomicOutputDirectory& out, const nlohmann::json& summary) {
+void add_max_time_option(CLI::App* sub, double& limit_seconds) {
+  limit_seconds = kDefaultMaxTimeSeconds;
+  add_parsed_real(sub, "--max-time", limit_seconds,
+                  "refuse a run whose estimated time on one core exceeds this many seconds",
+                  require_positive)
+      ->default_str(io::format_double(limit_seconds));
+}
+
+void require_time(double estimate_seconds, double limit_seconds, const std::string& what) {
+  require(estimate_seconds <= limit_seconds,
+          what + ": estimated to take about " + format_duration(estimate_seconds) +
+              " on one core, above the limit of " + io::format_double(limit_seconds) + " s" +
+              " (--max-time SECONDS raises it)");
+}
+
+void write_summary(io::AtomicOutputDirectory& out, nlohmann::json summary,
+                   const ResourceEstimate& estimate) {
+  summary["estimate"] = {{"memory_bytes", estimate.memory_bytes}, {"seconds", estimate.seconds}};
   out.write("summary.json", summary.dump(2) + "\n");
 }
 

@@ -56,7 +56,26 @@ void add_max_memory_option(CLI::App* sub, double& limit_gib);
 /// @throws std::invalid_argument naming `what`, the estimate and the limit.
 void require_memory(double estimate_bytes, double limit_gib, const std::string& what);
 
-/// Stages `summary` as summary.json (numbers in shortest round-trip form).
-void write_summary(io::AtomicOutputDirectory& out, const nlohmann::json& summary);
+/// Time a run may take unless --max-time says otherwise, seconds (one hour).
+inline constexpr double kDefaultMaxTimeSeconds = 3600.0;
+
+/// Adds `--max-time SECONDS` (default kDefaultMaxTimeSeconds, a positive real option) to `sub`,
+/// bound to `limit_seconds`.
+void add_max_time_option(CLI::App* sub, double& limit_seconds);
+
+/// Refuses a run whose estimated time (time_estimate.hpp) exceeds the limit, before it starts.
+/// @throws std::invalid_argument naming `what`, the estimate and the limit.
+void require_time(double estimate_seconds, double limit_seconds, const std::string& what);
+
+/// What a run was estimated to need before it started (require_memory, require_time).
+struct ResourceEstimate {
+  double memory_bytes = 0.0;
+  double seconds = 0.0;  ///< on one core
+};
+
+/// Stages `summary`, with the run's estimate as "estimate" {memory_bytes, seconds}, as
+/// summary.json (numbers in shortest round-trip form).
+void write_summary(io::AtomicOutputDirectory& out, nlohmann::json summary,
+                   const ResourceEstimate& estimate);
 
 }  // namespace beamlqr::cli

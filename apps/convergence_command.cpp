@@ -19,6 +19,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -35,6 +36,7 @@ struct ConvergenceOptions {
   int width_elements = 320;
   int width_grid = 10001;
   double max_memory_gib = kDefaultMaxMemoryGib;
+  double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
   std::string out;
 };
@@ -65,6 +67,26 @@ ConvergenceSpecs make_specs(const ConvergenceOptions& options) {
   w.memory_limit_bytes = limit;
   w.validate();
   return specs;
+}
+
+// Seconds on one core: the structural LQR of every cost x mesh and of every control weight of the
+// width sweep, and the analytic kernels (the limit at the error points of the finest mesh, for
+// N_tr and N_tr / 2, both kernels, every cost and x0; the width sweep's profiles).
+double time_estimate(const ConvergenceSpecs& specs) {
+  const studies::KernelConvergenceSpec& c = specs.convergence;
+  const studies::KernelWidthSpec& w = specs.width;
+  const double costs = static_cast<double>(c.costs.size());
+  double seconds = 0.0;
+  for (const int elements : c.elements) seconds += costs * structural_lqr_seconds(elements);
+  const double error_points = c.elements.back() * (c.quadrature_points + 1.0);
+  const double limit_terms = 4.0 * costs * static_cast<double>(c.positions.size()) * c.truncation;
+  seconds += modal_evaluation_seconds(limit_terms, error_points);
+  for (const double weight : w.control_weights) {
+    seconds +=
+        structural_lqr_seconds(w.fem_elements) +
+        modal_evaluation_seconds(studies::KernelWidthSpec::truncation(weight), w.grid_points);
+  }
+  return seconds;
 }
 
 nlohmann::json finite_or_null(double value) {
@@ -196,10 +218,13 @@ void write_width(io::AtomicOutputDirectory& out, const studies::KernelWidthResul
 
 void run_convergence(const ConvergenceOptions& options) {
   const ConvergenceSpecs specs = make_specs(options);
+  const double seconds = time_estimate(specs);
+  require_time(seconds, options.max_time_seconds, "convergence");
   io::AtomicOutputDirectory out(options.out);
   Progress progress("convergence", options.quiet);
   progress.step("FEM kernels on " + std::to_string(specs.convergence.elements.size()) +
-                " meshes against the PDE kernels (1/2)");
+                " meshes against the PDE kernels (1/2; about " + format_duration(seconds) +
+                " in all)");
   const studies::KernelConvergenceResult convergence =
       studies::run_kernel_convergence_study(specs.convergence);
   progress.step("feedback width over " + std::to_string(specs.width.control_weights.size()) +
@@ -210,7 +235,9 @@ void run_convergence(const ConvergenceOptions& options) {
                             {"units", "normalised beam: unit length, EI = rho A = 1"}};
   write_convergence(out, convergence, summary);
   write_width(out, width, summary);
-  write_summary(out, summary);
+  write_summary(
+      out, summary,
+      {std::max(specs.convergence.estimated_bytes(), specs.width.estimated_bytes()), seconds});
   out.commit();
   progress.clear();
   std::cout << "convergence: " << convergence.series.size() << " kernel series and "
@@ -244,6 +271,7 @@ void add_convergence_command(CLI::App& app, CommandRun& chosen) {
       ->capture_default_str()
       ->transform(decimal_integer());
   add_max_memory_option(sub, options->max_memory_gib);
+  add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -28,6 +29,7 @@ struct FemOptions {
   std::string convergence = "5,10,20,40,80,160";
   int convergence_modes = 5;
   double max_memory_gib = kDefaultMaxMemoryGib;
+  double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
   std::string out;
 };
@@ -67,6 +69,14 @@ double memory_estimate(const studies::FemValidationSpec& spec) {
          (sizeof(double) * overlay_rows + csv_table_bytes(overlay_rows, 1.0)) * overlay_columns;
 }
 
+// Seconds on one core: the dense modal solves of the main mesh and of every convergence mesh.
+double time_estimate(const studies::FemValidationSpec& spec) {
+  double seconds = dense_modal_solve_seconds(spec.parameters.elements);
+  for (const int elements : spec.convergence_elements)
+    seconds += dense_modal_solve_seconds(elements);
+  return seconds;
+}
+
 std::vector<double> to_vector(const Eigen::VectorXd& values) {
   return {values.data(), values.data() + values.size()};
 }
@@ -75,12 +85,15 @@ void run_fem(const FemOptions& options) {
   require(!options.out.empty(), "fem: --out DIR is required");
   const studies::FemValidationSpec requested = make_spec(options);
   // The estimate first: a mesh far too large is refused with what it would need.
-  require_memory(memory_estimate(requested), options.max_memory_gib, "fem");
+  const double bytes = memory_estimate(requested);
+  require_memory(bytes, options.max_memory_gib, "fem");
   requested.validate();
+  const double seconds = time_estimate(requested);
+  require_time(seconds, options.max_time_seconds, "fem");
   io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
   Progress progress("fem", options.quiet);
   progress.step("modal solves of " + std::to_string(requested.convergence_elements.size() + 1) +
-                " meshes");
+                " meshes (about " + format_duration(seconds) + ")");
   const studies::FemValidationResult result = studies::run_fem_validation_study(requested);
   progress.step("writing " + options.out);
   const studies::FemValidationSpec& spec = result.spec;
@@ -142,7 +155,8 @@ void run_fem(const FemOptions& options) {
                  {"relative_error", to_vector(result.relative_error)},
                  {"convergence_elements", spec.convergence_elements},
                  {"convergence_order", to_vector(result.convergence_order)},
-                 {"mac", to_vector(result.mac)}});
+                 {"mac", to_vector(result.mac)}},
+                {bytes, seconds});
   out.commit();
   progress.clear();
 
@@ -176,6 +190,7 @@ void add_fem_command(CLI::App& app, CommandRun& chosen) {
                   "modes whose convergence order is fitted (default 5)")
       ->transform(decimal_integer());
   add_max_memory_option(sub, options->max_memory_gib);
+  add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out,
                   "write frequencies.csv, convergence.csv, convergence_order.csv, mac.csv "

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -30,6 +31,7 @@ struct KernelOptions {
   int grid = 1001;
   std::string cost = "state";
   double max_memory_gib = kDefaultMaxMemoryGib;
+  double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
   std::string out;
 };
@@ -46,6 +48,16 @@ double memory_estimate(const studies::KernelStudySpec& spec) {
       static_cast<double>(spec.diagonal_points.size()) * orders * 2.0 * kernels * points;
   return 2.0 * sizeof(double) * points * max_ntr + sizeof(double) * profiles +
          csv_table_bytes(points, 2.0 * kernels * orders + 2.0);
+}
+
+// Seconds on one core: per x0, the mode table of max N_tr modes at every grid point, then each
+// kernel and its regular part summed over N_tr modes for every N_tr.
+double time_estimate(const studies::KernelStudySpec& spec) {
+  const double points = spec.grid_points + 1.0;
+  double modes = *std::max_element(spec.truncation_orders.begin(), spec.truncation_orders.end());
+  for (const int ntr : spec.truncation_orders)
+    modes += 2.0 * static_cast<double>(studies::kKernelStudyKernels.size()) * ntr;
+  return static_cast<double>(spec.diagonal_points.size()) * modal_evaluation_seconds(modes, points);
 }
 
 studies::KernelStudySpec make_spec(const KernelOptions& options) {
@@ -103,12 +115,15 @@ io::CsvTable profile_table(const studies::KernelProfiles& profiles) {
 void run_kernel(const KernelOptions& options) {
   const studies::KernelStudySpec requested = make_spec(options);
   requested.validate();
-  require_memory(memory_estimate(requested), options.max_memory_gib, "kernel");
+  const double bytes = memory_estimate(requested);
+  require_memory(bytes, options.max_memory_gib, "kernel");
+  const double seconds = time_estimate(requested);
+  require_time(seconds, options.max_time_seconds, "kernel");
   io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
   Progress progress("kernel", options.quiet);
   progress.step("computing the kernels of " + std::to_string(requested.truncation_orders.size()) +
                 " truncation orders at " + std::to_string(requested.diagonal_points.size()) +
-                " points");
+                " points (about " + format_duration(seconds) + ")");
   const studies::KernelStudyResult result = studies::run_kernel_study(requested);
   progress.step("writing " + options.out);
   const studies::KernelStudySpec& spec = result.spec;
@@ -208,7 +223,8 @@ void run_kernel(const KernelOptions& options) {
           "max_xi |K_reg(x0, xi) - green_coefficient G(x0, xi)|; for position with state "
           "cost this is |K_p - G/2|"}}},
        {"profile_files", profile_files},
-       {"kernels", kernels}});
+       {"kernels", kernels}},
+      {bytes, seconds});
   out.commit();
   progress.clear();
   std::cout << stdout_table.to_string();
@@ -234,6 +250,7 @@ void add_kernel_command(CLI::App& app, CommandRun& chosen) {
                   "|u|^2")
       ->capture_default_str();
   add_max_memory_option(sub, options->max_memory_gib);
+  add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out,
                   "write profiles_x0_*.csv, metrics.csv and summary.json into this folder")

@@ -18,12 +18,14 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
 
-// Dense O(n^3) Lyapunov solves in the 4 N_e states, 3 per half width and case.
-constexpr int kMaxElements = 400;
+// A band wider than the mesh is the full gain; the bound keeps the count an int (BeamParameters'
+// element limit).
+constexpr int kMaxHalfWidth = 1 << 24;
 
 struct LocalityOptions {
   std::string elements = "50,100,200";
@@ -31,6 +33,7 @@ struct LocalityOptions {
   std::string cases;  // all unless given
   bool cases_given = false;
   double max_memory_gib = kDefaultMaxMemoryGib;
+  double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
   std::string out;
 };
@@ -38,9 +41,9 @@ struct LocalityOptions {
 std::vector<int> parse_half_widths(const std::string& text) {
   std::vector<int> widths;
   for (const double value : parse_number_list(text, "locality --half-widths")) {
-    require(value >= 0.0 && value <= kMaxElements && std::floor(value) == value,
+    require(value >= 0.0 && value <= kMaxHalfWidth && std::floor(value) == value,
             "locality --half-widths: '" + std::to_string(value) +
-                "' is not a whole number of nodes in [0, " + std::to_string(kMaxElements) + "]");
+                "' is not a whole number of nodes in [0, " + std::to_string(kMaxHalfWidth) + "]");
     widths.push_back(static_cast<int>(value));
   }
   return widths;
@@ -50,9 +53,8 @@ studies::LocalityStudySpec make_spec(const LocalityOptions& options) {
   studies::LocalityStudySpec spec;
   spec.elements = parse_positive_int_list(options.elements, "locality --elements");
   for (const int elements : spec.elements)
-    require(elements >= 2 && elements <= kMaxElements,
-            "locality --elements: " + std::to_string(elements) + " is outside [2, " +
-                std::to_string(kMaxElements) + "]");
+    require(elements >= 2,
+            "locality --elements: " + std::to_string(elements) + " is below 2 elements");
   spec.half_widths = parse_half_widths(options.half_widths);
   require(!options.cases_given || !options.cases.empty(),
           "locality --cases: empty list (leave the option out for every case)");
@@ -85,17 +87,29 @@ double memory_estimate(const studies::LocalityStudySpec& spec) {
          csv_table_bytes(runs * static_cast<double>(spec.half_widths.size()), kBandColumns);
 }
 
+// Seconds on one core: every case x mesh run, one after another.
+double time_estimate(const studies::LocalityStudySpec& spec) {
+  double seconds = 0.0;
+  for (const int elements : spec.elements)
+    seconds += locality_run_seconds(elements, static_cast<double>(spec.half_widths.size()));
+  return static_cast<double>(spec.cases.size()) * seconds;
+}
+
 // The study's rows, one case x mesh run at a time (in the study's order) so that the progress
-// line can name each.
+// line can name each and the estimated time left.
 std::vector<studies::LocalityRow> run_with_progress(const studies::LocalityStudySpec& spec,
-                                                    Progress& progress) {
+                                                    double estimate_seconds, Progress& progress) {
   const std::size_t runs = spec.cases.size() * spec.elements.size();
+  const double half_widths = static_cast<double>(spec.half_widths.size());
   std::vector<studies::LocalityRow> rows;
   studies::LocalityStudySpec one = spec;
+  double left = estimate_seconds;
   for (const studies::LocalityCase& locality_case : spec.cases) {
     for (const int elements : spec.elements) {
       progress.step(locality_case.name + ", " + std::to_string(elements) + " elements (" +
-                    std::to_string(rows.size() + 1) + "/" + std::to_string(runs) + ")");
+                    std::to_string(rows.size() + 1) + "/" + std::to_string(runs) + ", about " +
+                    format_duration(left) + " left)");
+      left = std::max(0.0, left - locality_run_seconds(elements, half_widths));
       one.cases = {locality_case};
       one.elements = {elements};
       rows.push_back(std::move(studies::run_locality_study(one).front()));
@@ -110,10 +124,13 @@ nlohmann::json finite_or_null(double value) {
 
 void run_locality(const LocalityOptions& options) {
   const studies::LocalityStudySpec spec = make_spec(options);
-  require_memory(memory_estimate(spec), options.max_memory_gib, "locality");
+  const double bytes = memory_estimate(spec);
+  require_memory(bytes, options.max_memory_gib, "locality");
+  const double seconds = time_estimate(spec);
+  require_time(seconds, options.max_time_seconds, "locality");
   io::AtomicOutputDirectory out(options.out);
   Progress progress("locality", options.quiet);
-  const std::vector<studies::LocalityRow> rows = run_with_progress(spec, progress);
+  const std::vector<studies::LocalityRow> rows = run_with_progress(spec, seconds, progress);
   progress.step("writing " + options.out);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -165,7 +182,7 @@ void run_locality(const LocalityOptions& options) {
   }
   out.write("locality_bands.csv", bands.to_string());
   out.write("locality_gains.csv", gains.to_string());
-  write_summary(out, {{"study", "locality"}, {"rows", summary_rows}});
+  write_summary(out, {{"study", "locality"}, {"rows", summary_rows}}, {bytes, seconds});
   out.commit();
   progress.clear();
   std::cout << "locality: " << rows.size() << " case x mesh runs written to " << options.out
@@ -189,6 +206,7 @@ void add_locality_command(CLI::App& app, CommandRun& chosen) {
                       "cost/layout cases (default all): paper/nodal, paper/point, l2/nodal, "
                       "l2/field, energy/nodal, energy/field");
   add_max_memory_option(sub, options->max_memory_gib);
+  add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();

@@ -30,12 +30,15 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
 
-// Dense O(n^3) in the 4 N_e states: 400 elements take tens of seconds.
-constexpr int kMaxElements = 400;
+// The study's time relative to the distributed scenario's (time_estimate.hpp): point forces
+// add the gain profiles between nodes, the collocated controller its gain-scale sweep.
+constexpr double kPointScenarioTime = 1.4;
+constexpr double kCollocatedScenarioTime = 1.7;
 // Inputs written one column each to control.csv (the distributed case has ~100).
 constexpr Eigen::Index kMaxInputColumns = 10;
 
@@ -56,6 +59,7 @@ struct LqrOptions {
   std::string normalization = "mass";
   double saturation = std::numeric_limits<double>::infinity();
   double max_memory_gib = kDefaultMaxMemoryGib;
+  double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
   std::string out;
 };
@@ -70,6 +74,18 @@ double memory_estimate(const LqrOptions &options) {
   return dense_lqr_bytes(options.elements) +
          sizeof(double) * kResponses * options.samples * (2.0 * states + nodes) +
          csv_table_bytes(options.samples, kCsvColumns);
+}
+
+// Seconds on one core: the dense study, its response samples and the saturated simulation.
+double time_estimate(const LqrOptions &options) {
+  const double scenario = options.scenario == "collocated" ? kCollocatedScenarioTime
+                          : options.scenario == "point"    ? kPointScenarioTime
+                                                           : 1.0;
+  double seconds = dense_lqr_study_seconds(options.elements, scenario) +
+                   response_samples_seconds(options.elements, options.samples);
+  if (std::isfinite(options.saturation))
+    seconds += saturated_simulation_seconds(options.elements, options.horizon);
+  return seconds;
 }
 
 control::CareMethod parse_method(const std::string &text) {
@@ -423,13 +439,17 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
 
 void run_lqr(const LqrOptions &options) {
   const studies::LqrStudySpec spec = make_spec(options);
-  require_memory(memory_estimate(options), options.max_memory_gib, "lqr");
+  const double bytes = memory_estimate(options);
+  require_memory(bytes, options.max_memory_gib, "lqr");
+  const double seconds = time_estimate(options);
+  require_time(seconds, options.max_time_seconds, "lqr");
   io::AtomicOutputDirectory out(options.out);
   Progress progress("lqr", options.quiet);
   progress.step(std::string("Riccati equation, responses") +
                 (spec.saturation_limit < std::numeric_limits<double>::infinity()
                      ? " and the saturated simulation"
-                     : ""));
+                     : "") +
+                " (about " + format_duration(seconds) + ")");
   const studies::LqrStudyResult result = studies::run_lqr_study(spec);
   progress.step("writing " + options.out);
   nlohmann::json summary = summarize(options, spec, result);
@@ -439,7 +459,7 @@ void run_lqr(const LqrOptions &options) {
   if (result.gain_maps.profiles) write_gain_profiles(out, result.study, *result.gain_maps.profiles);
   write_locality(out, result.gain_maps);
   if (!result.bands.empty()) summary["band_tradeoff"] = write_band_tradeoff(out, result.bands);
-  write_summary(out, summary);
+  write_summary(out, summary, {bytes, seconds});
   out.commit();
   progress.clear();
   std::cout << options.scenario << ", " << options.elements << " elements, "
@@ -482,7 +502,7 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
   sub->add_option("--elements", options->elements, "finite elements N_e")
       ->transform(decimal_integer())
       ->capture_default_str()
-      ->check(CLI::Range(3, kMaxElements));
+      ->check(CLI::Range(3, std::numeric_limits<int>::max()));
   sub->add_option("--method", options->method, "CARE method: schur | sign-function | doubling")
       ->capture_default_str();
   add_real_option(sub, "--q", options->velocity_weight,
@@ -507,6 +527,7 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
                   "over the "
                   "horizon (slow: the explicit stepper is limited by omega_max)");
   add_max_memory_option(sub, options->max_memory_gib);
+  add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();

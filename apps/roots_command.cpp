@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
@@ -20,6 +21,7 @@ namespace {
 struct RootsOptions {
   int count = 10;
   double max_memory_gib = kDefaultMaxMemoryGib;
+  double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
   std::string out;
 };
@@ -32,9 +34,13 @@ double memory_estimate(const RootsOptions& options) {
 }
 
 void run_roots(const RootsOptions& options) {
-  require_memory(memory_estimate(options), options.max_memory_gib, "roots");
+  const double bytes = memory_estimate(options);
+  require_memory(bytes, options.max_memory_gib, "roots");
+  const double seconds = roots_seconds(options.count);
+  require_time(seconds, options.max_time_seconds, "roots");
   Progress progress("roots", options.quiet);
-  progress.step("finding " + std::to_string(options.count) + " roots");
+  progress.step("finding " + std::to_string(options.count) + " roots (about " +
+                format_duration(seconds) + ")");
   const std::vector<double> roots = analytic::clamped_clamped_roots(options.count);
   std::vector<double> sigmas;
   io::CsvTable table({"n", "k_n", "sigma_n", "omega_n"});
@@ -46,11 +52,13 @@ void run_roots(const RootsOptions& options) {
     io::AtomicOutputDirectory out(options.out);
     progress.step("writing " + options.out);
     out.write("roots.csv", table.to_string());
-    write_summary(out, {{"study", "roots"},
-                        {"units", "normalised beam: unit length, EI = rho A = 1; omega_n = k_n^2"},
-                        {"count", options.count},
-                        {"roots", roots},
-                        {"sigma", sigmas}});
+    write_summary(out,
+                  {{"study", "roots"},
+                   {"units", "normalised beam: unit length, EI = rho A = 1; omega_n = k_n^2"},
+                   {"count", options.count},
+                   {"roots", roots},
+                   {"sigma", sigmas}},
+                  {bytes, seconds});
     out.commit();
   }
   progress.clear();
@@ -68,6 +76,7 @@ void add_roots_command(CLI::App& app, CommandRun& chosen) {
       ->required()
       ->check(CLI::Range(1, 10'000'000));
   add_max_memory_option(sub, options->max_memory_gib);
+  add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write roots.csv and summary.json into this folder");
   sub->callback([options, &chosen] { chosen = [options] { run_roots(*options); }; });

@@ -120,6 +120,19 @@ const std::vector<BadInput> kBadInputs = {
     {"lqr --elements 400 --max-memory 0.1", "lqr: needs an estimated"},
     {"kernel --grid 100001 --ntr 100 --max-memory 0.1", "kernel: needs an estimated"},
     {"convergence --width-grid 100000001", "the run needs about"},
+    // Every command estimates its time too and refuses a run above --max-time (one hour by
+    // default) with the estimate, before computing.
+    {"lqr --elements 1000 --max-memory 8", "lqr: estimated to take about"},
+    {"lqr --scenario point --saturation 0.01 --elements 400", "lqr: estimated to take about"},
+    {"locality --elements 400,500", "locality: estimated to take about"},
+    {"kernel --ntr $(seq -s, 5 5 5000) --grid 2001 --max-time 60",
+     "kernel: estimated to take about"},
+    {"fem --convergence 1000,2000 --max-time 60", "fem: estimated to take about"},
+    {"roots --count 1000000 --max-time 1", "roots: estimated to take about"},
+    {"convergence --max-time 10", "convergence: estimated to take about"},
+    {"lqr --max-time 0", "--max-time"},
+    {"locality --max-time -1", "--max-time"},
+    {"kernel --max-time 1h", "--max-time"},
 };
 
 }  // namespace
@@ -132,6 +145,22 @@ TEST_CASE("bad input: status 2, one line, the folder as before", "[cli][contract
   make_result(parent / "old");
   for (const BadInput& c : kBadInputs) check_refused(c, parent, parent / "old");
   fs::remove_all(parent);
+}
+
+TEST_CASE("every summary records the run's time and memory estimates", "[cli][contract]") {
+  for (const std::string args :
+       {"roots --count 3", "kernel --ntr 5 --grid 11 --x0 1/2",
+        "fem --elements 8 --convergence 4,8 --convergence-modes 2",
+        "lqr --elements 4 --horizon 0.01 --samples 11",
+        "locality --elements 4 --cases paper/nodal --half-widths 0",
+        "convergence --elements 4,8 --x0 1/3 --costs l2 --ntr 20 --control-weights 1 "
+        "--width-elements 8 --width-grid 101"}) {
+    CAPTURE(args);
+    const SuccessfulRun run("estimate", args);
+    const nlohmann::json& estimate = run.summary.at("estimate");
+    CHECK(estimate.at("seconds").get<double>() > 0.0);
+    CHECK(estimate.at("memory_bytes").get<double>() > 0.0);
+  }
 }
 
 TEST_CASE("a target that is not a result folder is refused before computing", "[cli][contract]") {

@@ -62,17 +62,17 @@ TerminalRun run_on_terminal(const std::vector<std::string>& args,
 
 struct ProgressCase {
   std::vector<std::string> args;  // --out DIR is appended
-  std::string step;               // a step the line must name, after a '\r'
+  std::string step;               // a step the line must name, after a '\r', with its time estimate
 };
 
 const std::vector<ProgressCase> kProgressCases = {
-    {{"roots", "--count", "3"}, "\rroots: finding 3 roots"},
+    {{"roots", "--count", "3"}, "\rroots: finding 3 roots (about "},
     {{"kernel", "--ntr", "5", "--grid", "11", "--x0", "1/2"},
-     "\rkernel: computing the kernels of 1 truncation orders at 1 points"},
+     "\rkernel: computing the kernels of 1 truncation orders at 1 points (about "},
     {{"fem", "--elements", "8", "--convergence", "4,8", "--convergence-modes", "2"},
-     "\rfem: modal solves of 3 meshes"},
+     "\rfem: modal solves of 3 meshes (about "},
     {{"locality", "--elements", "4,6", "--cases", "paper/nodal", "--half-widths", "0"},
-     "\rlocality: paper/nodal, 6 elements (2/2)"},
+     "\rlocality: paper/nodal, 6 elements (2/2, about "},
 };
 
 // Carriage returns that do not end a line (the terminal writes "\r\n" for every "\n"): the

@@ -1,0 +1,68 @@
+#include "time_estimate.hpp"
+
+#include <cstdio>
+
+namespace beamlqr::cli {
+namespace {
+
+// Rates fitted on the reference machine, one core, rounded up: seconds per unit of work.
+constexpr double kLqrStudyPerStateCubed = 1.2e-7;
+constexpr double kResponsePerSampleStateSquared = 3.0e-9;
+constexpr double kLocalityPerStateCubedPerSolve = 1.5e-8;
+constexpr double kSaturatedPerElementCubedPerSecond = 3.0e-5;
+constexpr double kStructuralLqrPerDofCubed = 1.2e-8;
+constexpr double kModalSolvePerDofCubed = 1.2e-9;
+constexpr double kModalEvaluationPerTerm = 3.0e-8;
+constexpr double kRootSeconds = 5.0e-6;
+
+double cube(double value) { return value * value * value; }
+double states(double elements) { return 4.0 * elements; }  // w, w' at the free nodes, rates
+double dofs(double elements) { return 2.0 * elements; }
+
+}  // namespace
+
+double dense_lqr_study_seconds(double elements, double scenario_factor) {
+  return scenario_factor * kLqrStudyPerStateCubed * cube(states(elements));
+}
+
+double response_samples_seconds(double elements, double samples) {
+  return kResponsePerSampleStateSquared * samples * states(elements) * states(elements);
+}
+
+double locality_run_seconds(double elements, double half_widths) {
+  return kLocalityPerStateCubedPerSolve * (1.0 + half_widths) * cube(states(elements));
+}
+
+double saturated_simulation_seconds(double elements, double horizon) {
+  return kSaturatedPerElementCubedPerSecond * horizon * cube(elements);
+}
+
+double structural_lqr_seconds(double elements) {
+  return kStructuralLqrPerDofCubed * cube(dofs(elements));
+}
+
+double dense_modal_solve_seconds(double elements) {
+  return kModalSolvePerDofCubed * cube(dofs(elements));
+}
+
+double modal_evaluation_seconds(double modes, double points) {
+  return kModalEvaluationPerTerm * modes * points;
+}
+
+double roots_seconds(double count) { return kRootSeconds * count; }
+
+std::string format_duration(double seconds) {
+  char text[32];
+  if (seconds < 10.0) {
+    std::snprintf(text, sizeof text, "%.1f s", seconds);
+  } else if (seconds < 120.0) {
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  } else if (seconds < 7200.0) {
+    std::snprintf(text, sizeof text, "%.1f min", seconds / 60.0);
+  } else {
+    std::snprintf(text, sizeof text, "%.3g h", seconds / 3600.0);
+  }
+  return text;
+}
+
+}  // namespace beamlqr::cli

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// Estimates of the time a command takes, in seconds on one core, computed from its options
+/// before anything runs; require_time (cli_support.hpp) compares them with --max-time. Each is
+/// a count of the run's dominant work times a rate fitted on the reference machine (one core,
+/// x86-64 with AVX2, OpenBLAS): scripts/check-estimates prints every estimate beside the
+/// measured time, and the CLI's documentation records that comparison.
+
+#include <string>
+
+namespace beamlqr::cli {
+
+/// The dense LQR study of the finite element beam (Riccati equation, banded gains, responses,
+/// their cross-check), per state cubed (4 (N_e - 1) states for clamped ends): the fitted rate
+/// of the distributed scenario; `scenario_factor` scales it for the others.
+[[nodiscard]] double dense_lqr_study_seconds(double elements, double scenario_factor = 1.0);
+
+/// Propagating three responses (closed, open, cross-checked) to `samples` output times: a
+/// dense product per state and sample.
+[[nodiscard]] double response_samples_seconds(double elements, double samples);
+
+/// One cost x layout run of the locality sweep on `elements` elements (its Riccati equation and
+/// the three Lyapunov solves of each of `half_widths` bands).
+[[nodiscard]] double locality_run_seconds(double elements, double half_widths);
+
+/// The saturated closed loop integrated by GSL's rk8pd over `horizon` seconds (its steps are
+/// bounded by the stiffest closed-loop mode, each a dense product): fitted as N_e^3 per second
+/// of horizon.
+[[nodiscard]] double saturated_simulation_seconds(double elements, double horizon);
+
+/// The structural LQR of the finite element beam (its factored-stiffness SVD and modal gains).
+[[nodiscard]] double structural_lqr_seconds(double elements);
+
+/// The dense generalized eigenproblem of the finite element beam (all modes).
+[[nodiscard]] double dense_modal_solve_seconds(double elements);
+
+/// Evaluating `modes` analytic modes (or modal sums of that many terms) at `points` points.
+[[nodiscard]] double modal_evaluation_seconds(double modes, double points);
+
+/// Bracketing and polishing `count` roots of cos k cosh k = 1 and their sigma_n, and the table.
+[[nodiscard]] double roots_seconds(double count);
+
+/// "12 s", "3.5 min" or "2.1 h".
+[[nodiscard]] std::string format_duration(double seconds);
+
+}  // namespace beamlqr::cli
