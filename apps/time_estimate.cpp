@@ -6,23 +6,27 @@ namespace beamlqr::cli {
 namespace {
 
 // Rates fitted on the reference machine, one core, rounded up: seconds per unit of work.
-constexpr double kLqrStudyPerStateCubed = 1.2e-7;
+constexpr double kLqrStudyPerStateCubed = 1.0e-7;
+constexpr double kCrossCheckPerElementFourth = 8.0e-9;
 constexpr double kResponsePerSampleStateSquared = 3.0e-9;
 constexpr double kLocalityPerStateCubedPerSolve = 1.5e-8;
-constexpr double kSaturatedPerElementCubedPerSecond = 3.0e-5;
+constexpr double kSaturatedPerElementCubedPerSecond = 8.0e-6;
+constexpr double kSaturatedPerElementFourthPerSecond = 4.2e-7;
 constexpr double kStructuralLqrPerDofCubed = 1.2e-8;
 constexpr double kModalSolvePerDofCubed = 1.2e-9;
 constexpr double kModalEvaluationPerTerm = 3.0e-8;
 constexpr double kRootSeconds = 5.0e-6;
 
 double cube(double value) { return value * value * value; }
+double fourth(double value) { return cube(value) * value; }
 double states(double elements) { return 4.0 * elements; }  // w, w' at the free nodes, rates
 double dofs(double elements) { return 2.0 * elements; }
 
 }  // namespace
 
 double dense_lqr_study_seconds(double elements, double scenario_factor) {
-  return scenario_factor * kLqrStudyPerStateCubed * cube(states(elements));
+  return scenario_factor * kLqrStudyPerStateCubed * cube(states(elements)) +
+         kCrossCheckPerElementFourth * fourth(elements);
 }
 
 double response_samples_seconds(double elements, double samples) {
@@ -34,7 +38,8 @@ double locality_run_seconds(double elements, double half_widths) {
 }
 
 double saturated_simulation_seconds(double elements, double horizon) {
-  return kSaturatedPerElementCubedPerSecond * horizon * cube(elements);
+  return horizon * (kSaturatedPerElementCubedPerSecond * cube(elements) +
+                    kSaturatedPerElementFourthPerSecond * fourth(elements));
 }
 
 double structural_lqr_seconds(double elements) {

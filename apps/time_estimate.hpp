@@ -10,9 +10,10 @@
 
 namespace beamlqr::cli {
 
-/// The dense LQR study of the finite element beam (Riccati equation, banded gains, responses,
-/// their cross-check), per state cubed (4 (N_e - 1) states for clamped ends): the fitted rate
-/// of the distributed scenario; `scenario_factor` scales it for the others.
+/// The dense LQR study of the finite element beam (Riccati equation, banded gains, responses),
+/// per state cubed (4 (N_e - 1) states for clamped ends), at the distributed scenario's fitted
+/// rate times `scenario_factor`; and its cross-check by GSL's rk8pd over a fixed window, whose
+/// steps grow with the highest frequency (~N_e^2) and cost a dense product each (~N_e^2).
 [[nodiscard]] double dense_lqr_study_seconds(double elements, double scenario_factor = 1.0);
 
 /// Propagating three responses (closed, open, cross-checked) to `samples` output times: a
@@ -23,9 +24,8 @@ namespace beamlqr::cli {
 /// the three Lyapunov solves of each of `half_widths` bands).
 [[nodiscard]] double locality_run_seconds(double elements, double half_widths);
 
-/// The saturated closed loop integrated by GSL's rk8pd over `horizon` seconds (its steps are
-/// bounded by the stiffest closed-loop mode, each a dense product): fitted as N_e^3 per second
-/// of horizon.
+/// The saturated closed loop integrated by GSL's rk8pd over `horizon` seconds: ~N_e^4 as the
+/// cross-check above (steps ~N_e^2, each ~N_e^2), with an N_e^3 term fitted beside it.
 [[nodiscard]] double saturated_simulation_seconds(double elements, double horizon);
 
 /// The structural LQR of the finite element beam (its factored-stiffness SVD and modal gains).

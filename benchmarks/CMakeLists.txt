@@ -22,6 +22,10 @@ if(BEAMLQR_SLICOT_LIBRARY)
   target_compile_definitions(bench_care PRIVATE BEAMLQR_HAVE_SLICOT)
 endif()
 
+# solve_care's methods on one core and on every core (OpenBLAS threads) up to 1000 elements.
+beamlqr_add_benchmark(bench_care_threads SOURCES care_threads_benchmark.cpp
+  LIBS beamlqr::control beamlqr::studies ${CMAKE_DL_LIBS})
+
 # Eigen's own dense kernels vs Eigen handing them to OpenBLAS/LAPACKE.
 beamlqr_add_benchmark(bench_eigen_kernels SOURCES eigen_blas_benchmark.cpp)
 beamlqr_add_benchmark(bench_eigen_kernels_blas SOURCES eigen_blas_benchmark.cpp)

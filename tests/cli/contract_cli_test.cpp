@@ -128,7 +128,7 @@ const std::vector<BadInput> kBadInputs = {
     {"kernel --ntr $(seq -s, 5 5 5000) --grid 2001 --max-time 60",
      "kernel: estimated to take about"},
     {"fem --convergence 1000,2000 --max-time 60", "fem: estimated to take about"},
-    {"roots --count 1000000 --max-time 1", "roots: estimated to take about"},
+    {"roots --count 1000000 --max-time 1", "above the limit of 1 s (--max-time SECONDS raises it)"},
     {"convergence --max-time 10", "convergence: estimated to take about"},
     {"lqr --max-time 0", "--max-time"},
     {"locality --max-time -1", "--max-time"},
