@@ -9,11 +9,15 @@ option(BEAMLQR_SANITIZE "Instrument every target with AddressSanitizer and UBSan
 # AUTO builds the Python module when pybind11 and Python3 (Development, NumPy) are found.
 set(BEAMLQR_BUILD_PYTHON AUTO CACHE STRING "Build the Python module: AUTO, ON or OFF")
 set_property(CACHE BEAMLQR_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+# AUTO builds the distributed Riccati solver when MPI and ScaLAPACK are found.
+set(BEAMLQR_BUILD_DISTRIBUTED AUTO CACHE STRING "Build the MPI + ScaLAPACK solver: AUTO, ON or OFF")
+set_property(CACHE BEAMLQR_BUILD_DISTRIBUTED PROPERTY STRINGS AUTO ON OFF)
 option(BEAMLQR_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(BeamlqrDependencies)
 include(BeamlqrWarnings)
+include(BeamlqrDistributed)
 
 if(BEAMLQR_SANITIZE)
   # Directory-scoped, so it reaches our targets only, never the toolchain-wide flags.

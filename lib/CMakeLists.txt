@@ -83,6 +83,23 @@ beamlqr_add_module(sim
   DEPENDS core
   PRIVATE_LIBS GSL::gsl)
 
+# The optional distributed Riccati solver (MPI + ScaLAPACK): beside the modules, outside the
+# umbrella target, depending on control and never the reverse. It reuses control's private
+# balancing and input checks (lib/src/control).
+if(BEAMLQR_DISTRIBUTED_ENABLED)
+  add_library(beamlqr_distributed STATIC
+    src/distributed/process_grid.cpp src/distributed/distributed_matrix.cpp
+    src/distributed/dense_operations.cpp src/distributed/sign_function.cpp
+    src/distributed/care_distributed.cpp)
+  add_library(beamlqr::distributed ALIAS beamlqr_distributed)
+  target_compile_features(beamlqr_distributed PUBLIC cxx_std_17)
+  target_include_directories(beamlqr_distributed
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/control)
+  target_link_libraries(beamlqr_distributed PUBLIC beamlqr_control MPI::MPI_CXX
+                        PRIVATE ${BEAMLQR_SCALAPACK_LIBRARY} beamlqr_warnings)
+endif()
+
 # The umbrella target research code links: beamlqr::beamlqr.
 add_library(beamlqr INTERFACE)
 add_library(beamlqr::beamlqr ALIAS beamlqr)
@@ -90,7 +107,9 @@ target_link_libraries(beamlqr INTERFACE ${BEAMLQR_MODULE_TARGETS})
 
 install(TARGETS ${BEAMLQR_MODULE_TARGETS} beamlqr EXPORT beamlqrTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The distributed module is not installed (it is built and tested in the tree only).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN distributed EXCLUDE)
 set(BEAMLQR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/beamlqr)
 install(EXPORT beamlqrTargets NAMESPACE beamlqr:: DESTINATION ${BEAMLQR_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/beamlqrConfig.cmake.in

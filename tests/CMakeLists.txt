@@ -121,3 +121,36 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME carex_table_verdicts
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/carex_table_test.py)
 endif()
+
+# The distributed solver under mpirun on 1, 2 and 4 processes (4 oversubscribed on a small
+# machine): one CTest test per process count, the Catch2 cases inside it, bounded by a timeout
+# so that a hang cannot stall a run. The environment lets OpenMPI run as root (containers)
+# and oversubscribe, and keeps OpenBLAS to one thread per process.
+if(BEAMLQR_DISTRIBUTED_ENABLED)
+  add_executable(distributed_tests distributed/mpi_catch_main.cpp
+                                   distributed/care_distributed_test.cpp)
+  target_link_libraries(distributed_tests PRIVATE beamlqr::distributed beamlqr::studies
+                        Catch2::Catch2 beamlqr_warnings)
+  if(TARGET beamlqr_carex)
+    target_link_libraries(distributed_tests PRIVATE beamlqr_carex)
+    target_compile_definitions(distributed_tests PRIVATE BEAMLQR_HAVE_CAREX)
+  endif()
+  set(BEAMLQR_MPI_TEST_ENVIRONMENT
+      OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+      OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
+      OMPI_MCA_btl_vader_single_copy_mechanism=none OPENBLAS_NUM_THREADS=1)
+  foreach(processes 1 2 4)
+    add_test(NAME distributed_tests_np${processes}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${processes}
+                     ${MPIEXEC_PREFLAGS} $<TARGET_FILE:distributed_tests> ${MPIEXEC_POSTFLAGS})
+    set_tests_properties(distributed_tests_np${processes} PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "${BEAMLQR_MPI_TEST_ENVIRONMENT}")
+  endforeach()
+  # Without MPI_Init (Catch's own main): the grid refuses to start.
+  add_executable(distributed_uninitialised_tests distributed/uninitialised_mpi_test.cpp)
+  target_link_libraries(distributed_uninitialised_tests PRIVATE beamlqr_catch_main
+                        beamlqr::distributed beamlqr_warnings)
+  add_test(NAME distributed_uninitialised_tests COMMAND distributed_uninitialised_tests)
+  set_tests_properties(distributed_uninitialised_tests PROPERTIES TIMEOUT 60
+                       ENVIRONMENT "${BEAMLQR_MPI_TEST_ENVIRONMENT}")
+endif()

@@ -62,12 +62,14 @@ Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::Matri
   // Common factor 2^k: G~ scales by 4^-k, Q~ by 4^k; equalise their Frobenius norms.
   const double g_norm = (d_inverse.asDiagonal() * g * d_inverse.asDiagonal()).norm();
   const double q_norm = (d.asDiagonal() * q * d.asDiagonal()).norm();
-  int common = 0;
-  if (g_norm > 0.0 && q_norm > 0.0) {
-    common = static_cast<int>(std::lround(0.25 * std::log2(g_norm / q_norm)));
-  }
+  const int common = block_scaling_exponent(g_norm, q_norm);
   for (Eigen::Index i = 0; i < n; ++i) d(i) = std::ldexp(1.0, exponent(i) + common);
   return d;
+}
+
+int block_scaling_exponent(double g_norm, double q_norm) {
+  if (!(g_norm > 0.0 && q_norm > 0.0)) return 0;
+  return static_cast<int>(std::lround(0.25 * std::log2(g_norm / q_norm)));
 }
 
 }  // namespace beamlqr::control::detail

@@ -16,4 +16,9 @@ namespace beamlqr::control::detail {
 Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bt,
                                     const Eigen::MatrixXd& Q);
 
+/// The exponent k of the common factor 2^k of balance_hamiltonian, which scales G~ by 4^-k
+/// and Q~ by 4^k so that their Frobenius norms g_norm, q_norm come within a factor 2 of each
+/// other; 0 when either is zero. Shared with the distributed solver.
+int block_scaling_exponent(double g_norm, double q_norm);
+
 }  // namespace beamlqr::control::detail

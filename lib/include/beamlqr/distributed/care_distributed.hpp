@@ -1,0 +1,86 @@
+#pragma once
+/// @file
+/// The continuous-time algebraic Riccati equation A^T P + P A - P G P + Q = 0 on a process
+/// grid: the scaled sign function of the balanced Hamiltonian and Newton-Kleinman
+/// refinement, in ScaLAPACK (Blackford et al. 1997). The distributed counterpart of
+/// control::solve_care with its sign-function method.
+
+#include <Eigen/Dense>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "beamlqr/core/error.hpp"
+#include "beamlqr/distributed/distributed_matrix.hpp"
+#include "beamlqr/distributed/process_grid.hpp"
+
+namespace beamlqr::distributed {
+
+/// Options of solve_care_distributed (the same meaning as in control::CareOptions).
+struct DistributedCareOptions {
+  /// Dense input: the symplectic diagonal balancing of control::solve_care, computed on the
+  /// root and broadcast. Distributed input: its block scaling P = 2^2k P' only (the diagonal
+  /// balancing is a sequential sweep and is not done distributed).
+  bool balance = true;
+  int max_iterations = 100;      ///< sign steps before info = NoConvergence
+  int max_refinement_steps = 3;  ///< Newton-Kleinman steps at most; the first is always taken
+  /// Refine while the relative residual (caller's or balanced coordinates) exceeds this;
+  /// the acceptance rule of control::solve_care.
+  double refinement_target = 4.0 * std::numeric_limits<double>::epsilon();
+};
+
+/// Solution and diagnostics, the same on every process (P and gain: root only). Starts as a
+/// failure. No condition estimate is computed.
+struct DistributedCareResult {
+  Eigen::MatrixXd P;     ///< the dense overload: the solution on the root, empty elsewhere
+  Eigen::MatrixXd gain;  ///< the dense overload: F = R^-1 B^T P on the root, empty elsewhere
+  /// The solution on the grid (both overloads), exactly symmetric.
+  std::optional<DistributedMatrix> P_distributed;
+  /// ||A^T P + P A - P G P + Q||_F / (||Q||_F + 2||A^T P||_F + ||P G P||_F), the definition
+  /// of control::CareResult, in the caller's coordinates.
+  double relative_residual = std::numeric_limits<double>::quiet_NaN();
+  /// The same for the sign method's P before refinement.
+  double unrefined_relative_residual = std::numeric_limits<double>::quiet_NaN();
+  /// ||P0 - P0^T||_F / ||P0||_F of the least-squares P0, before symmetrization.
+  double symmetry_defect = std::numeric_limits<double>::quiet_NaN();
+  int iterations = 0;             ///< sign steps on the Hamiltonian
+  int refinement_steps = 0;       ///< accepted Newton-Kleinman steps
+  int lyapunov_iterations = 0;    ///< sign steps of the Newton steps' Lyapunov equations
+  double sign_seconds = 0.0;      ///< wall time of the Hamiltonian's sign iteration
+  double refinement_seconds = 0.0;  ///< wall time of the Newton steps and their residuals
+  /// Success; NoConvergence: the sign iteration hit max_iterations (P is from the last
+  /// iterate, unrefined); NumericalIssue: the closed loop's sign, from the Newton step's
+  /// Lyapunov iteration, is not -I (P not proved stabilizing) or that iteration did not
+  /// converge (info_detail says which).
+  ComputationInfo info = ComputationInfo::NumericalIssue;
+  std::string info_detail;  ///< empty with Success
+
+  /// One line: info, residual, iterations, Newton steps.
+  [[nodiscard]] std::string report() const;
+};
+
+/// Stabilizing solution of A^T P + P A - P B R^-1 B^T P + Q = 0 from dense matrices on the
+/// root (ignored elsewhere), computed on `grid`: balancing as control::solve_care, the scaled
+/// sign function of the symmetric W = J H (Byers 1987) with pdgetrf/pdgetri, the stable
+/// subspace by least squares (pdgels), and Newton-Kleinman steps (Kleinman 1968) whose
+/// Lyapunov equations are solved by the sign function (Roberts 1971). Collective.
+/// @throws std::invalid_argument on every process: non-conforming or empty sizes,
+///         non-finite entries, Q or R not symmetric, R not positive definite, bad options.
+/// @throws beamlqr::NumericalError on every process when a sign iterate is singular or the
+///         solution is not finite (no stabilizing solution to working precision).
+[[nodiscard]] DistributedCareResult solve_care_distributed(
+    const ProcessGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& A,
+    const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& Q,
+    const Eigen::Ref<const Eigen::MatrixXd>& R, const DistributedCareOptions& options = {});
+
+/// As above for A, G = B R^-1 B^T and Q already distributed on one grid (DistributedMatrix,
+/// n x n each), so that no process ever holds a whole matrix; P is returned distributed only
+/// (P_distributed; P and gain stay empty).
+/// @throws std::invalid_argument on every process: matrices not n x n or on different grids,
+///         non-finite entries, G or Q not symmetric, bad options.
+/// @throws beamlqr::NumericalError as above.
+[[nodiscard]] DistributedCareResult solve_care_distributed(
+    const DistributedMatrix& A, const DistributedMatrix& G, const DistributedMatrix& Q,
+    const DistributedCareOptions& options = {});
+
+}  // namespace beamlqr::distributed

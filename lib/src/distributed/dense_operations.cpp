@@ -1,0 +1,146 @@
+#include "dense_operations.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "scalapack.hpp"
+
+namespace beamlqr::distributed::detail {
+namespace {
+
+// Workspace queries (LWORK = -1) write their answer to WORK(1), but Debian's ScaLAPACK 2.2.1
+// has been seen writing past it on 2 processes (PDGEHRD, PDORMHR, PDHSEQR): every query goes
+// into a padded array, and the answer is taken twice, plus the routine's documented minimum.
+constexpr std::size_t kQueryPadding = 64;
+
+int workspace_size(double reported, long minimum) {
+  return static_cast<int>(2 * std::max(static_cast<long>(reported), minimum) + 1024);
+}
+
+int local_size(int n, int block, int process, int processes) {
+  const int source = 0;
+  return numroc_(&n, &block, &process, &source, &processes);
+}
+
+bool any_on(MPI_Comm comm, bool local) {
+  int in = local ? 1 : 0, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, comm);
+  return out != 0;
+}
+
+}  // namespace
+
+Block whole(const DistributedMatrix& M) { return {0, 0, M.rows(), M.cols()}; }
+
+void add(double alpha, const DistributedMatrix& A, Block a, bool transpose, double beta,
+         DistributedMatrix& C, Block c) {
+  const int ia = a.row + 1, ja = a.col + 1, ic = c.row + 1, jc = c.col + 1;
+  if (transpose) {
+    // pdtran: C := beta C + alpha A^T, with A m x n and C n x m.
+    pdtran_(&c.rows, &c.cols, &alpha, A.local_data(), &ia, &ja, A.descriptor_data(), &beta,
+            C.local_data(), &ic, &jc, C.descriptor_data());
+  } else {
+    pdgeadd_("N", &c.rows, &c.cols, &alpha, A.local_data(), &ia, &ja, A.descriptor_data(), &beta,
+             C.local_data(), &ic, &jc, C.descriptor_data(), 1);
+  }
+}
+
+void multiply(double alpha, const DistributedMatrix& A, bool transpose_a,
+              const DistributedMatrix& B, bool transpose_b, double beta, DistributedMatrix& C) {
+  const int m = C.rows(), n = C.cols(), k = transpose_a ? A.rows() : A.cols();
+  const int one = 1;
+  pdgemm_(transpose_a ? "T" : "N", transpose_b ? "T" : "N", &m, &n, &k, &alpha, A.local_data(),
+          &one, &one, A.descriptor_data(), B.local_data(), &one, &one, B.descriptor_data(), &beta,
+          C.local_data(), &one, &one, C.descriptor_data(), 1, 1);
+}
+
+void symmetrize(DistributedMatrix& M, DistributedMatrix& work) {
+  add(1.0, M, whole(M), true, 0.0, work, whole(work));
+  add(0.5, work, whole(work), false, 0.5, M, whole(M));
+}
+
+void add_to_diagonal(DistributedMatrix& M, Block b, double value) {
+  auto local = M.local();
+  for (int j = 0; j < M.local_cols(); ++j) {
+    const int global_col = M.global_col(j) - b.col;
+    if (global_col < 0 || global_col >= b.cols) continue;
+    for (int i = 0; i < M.local_rows(); ++i) {
+      if (M.global_row(i) - b.row == global_col && global_col < b.rows) local(i, j) += value;
+    }
+  }
+}
+
+double norm(const DistributedMatrix& M, Block b, char which) {
+  const ProcessGrid& grid = M.grid();
+  // PDLANGE's WORK: LOCc(N + offset) for '1'; none for 'F'.
+  const int columns =
+      local_size(b.cols + b.col % grid.block_size(), grid.block_size(), grid.my_col(),
+                 grid.process_cols());
+  std::vector<double> work(static_cast<std::size_t>(columns) + kQueryPadding);
+  const int ia = b.row + 1, ja = b.col + 1;
+  const char kind[2] = {which, '\0'};
+  return pdlange_(kind, &b.rows, &b.cols, M.local_data(), &ia, &ja, M.descriptor_data(),
+                  work.data(), 1);
+}
+
+bool all_finite(const DistributedMatrix& M) {
+  return !any_on(M.grid().communicator(), !M.local().allFinite());
+}
+
+bool invert(DistributedMatrix& M, double& log_abs_determinant) {
+  const ProcessGrid& grid = M.grid();
+  const int n = M.rows(), one = 1, block = grid.block_size();
+  std::vector<int> pivots(static_cast<std::size_t>(M.local_rows() + block) + kQueryPadding);
+  int info = 0;
+  pdgetrf_(&n, &n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), &info);
+  // log|det| from the diagonal of U that this process holds.
+  double local_log = 0.0;
+  bool zero_pivot = info != 0;
+  auto local = M.local();
+  for (int j = 0; j < M.local_cols(); ++j) {
+    for (int i = 0; i < M.local_rows(); ++i) {
+      if (M.global_row(i) != M.global_col(j)) continue;
+      const double pivot = std::abs(local(i, j));
+      if (!(pivot > 0.0)) zero_pivot = true;
+      local_log += std::log(pivot);
+    }
+  }
+  if (any_on(grid.communicator(), zero_pivot)) return false;
+  MPI_Allreduce(&local_log, &log_abs_determinant, 1, MPI_DOUBLE, MPI_SUM, grid.communicator());
+
+  std::vector<double> work_query(kQueryPadding, 0.0);
+  std::vector<int> iwork_query(kQueryPadding, 0);
+  const int query = -1;
+  pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work_query.data(),
+           &query, iwork_query.data(), &query, &info);
+  // PDGETRI's minimum: LWORK = LOCr(N) NB, LIWORK <= LOCc(N) + LOCr(N) + 2 NB (all grids).
+  const long rows = M.local_rows(), cols = M.local_cols();
+  const int lwork = workspace_size(work_query[0], (rows + block) * block);
+  const int liwork = workspace_size(iwork_query[0], rows + cols + 2L * block);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  std::vector<int> iwork(static_cast<std::size_t>(liwork));
+  pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work.data(),
+           &lwork, iwork.data(), &liwork, &info);
+  return !any_on(grid.communicator(), info != 0) && all_finite(M);
+}
+
+bool least_squares(DistributedMatrix& A, DistributedMatrix& B) {
+  const ProcessGrid& grid = A.grid();
+  const int m = A.rows(), n = A.cols(), nrhs = B.cols(), one = 1, block = grid.block_size();
+  std::vector<double> work_query(kQueryPadding, 0.0);
+  const int query = -1;
+  int info = 0;
+  pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(),
+          &one, &one, B.descriptor_data(), work_query.data(), &query, &info, 1);
+  // PDGELS's minimum is below LTAU + (LOCr(M) + LOCc(N) + LOCc(NRHS) + 2 NB) NB.
+  const long local_extent =
+      A.local_rows() + A.local_cols() + B.local_cols() + B.local_rows() + 2L * block;
+  const int lwork = workspace_size(work_query[0], (local_extent + block) * block);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(),
+          &one, &one, B.descriptor_data(), work.data(), &lwork, &info, 1);
+  return !any_on(grid.communicator(), info != 0) && all_finite(B);
+}
+
+}  // namespace beamlqr::distributed::detail
