@@ -46,3 +46,10 @@ if(TARGET beamlqr_carex)
   beamlqr_add_benchmark(bench_carex SOURCES carex_benchmark.cpp
     LIBS beamlqr::control beamlqr_carex beamlqr_quad_care_reference)
 endif()
+
+# solve_care_distributed beside solve_care on 1 and 2 processes (scripts/bench-distributed).
+if(BEAMLQR_DISTRIBUTED_ENABLED)
+  add_executable(bench_distributed_care distributed_care_benchmark.cpp)
+  target_link_libraries(bench_distributed_care PRIVATE beamlqr::distributed beamlqr::studies
+                        beamlqr_warnings)
+endif()

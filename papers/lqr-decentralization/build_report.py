@@ -493,6 +493,93 @@ def carex_summary_table(argument="benchmarks/carex"):
                   "measured"], body)
 
 
+def distributed_care_table(argument="benchmarks/distributed"):
+    """solve_care_distributed on 1 and 2 processes beside solve_care, per element count
+    (distributed_care_summary.json of scripts/bench-distributed). Argument: its folder,
+    relative to this file."""
+    directory = pathlib.Path(__file__).parent / argument
+    with open(directory / "distributed_care_summary.json") as handle:
+        result = json.load(handle)
+    body = []
+    for row in result["rows"]:
+        one, two = row["np1"], row["np2"]
+        body.append([
+            str(row["elements"]), str(row["states"]), fmt(one["schur_seconds"], 3),
+            fmt(one["sign_seconds"], 3), fmt(one["distributed_seconds"], 3),
+            fmt(two["distributed_seconds"], 3),
+            f"{one['distributed_iterations']} / {one['lyapunov_iterations']}",
+            f"{fmt(one['seconds_per_sign_step'], 3)} / {fmt(two['seconds_per_sign_step'], 3)}",
+            f"{fmt(one['distributed_residual'], 2)} / {fmt(two['distributed_residual'], 2)}",
+            fmt(one["unrefined_residual"], 2), fmt(row["difference_np2_np1"], 2),
+            f"{fmt(two['difference_to_schur'], 2)} ({fmt(one['schur_forward_error_estimate'], 2)})",
+            f"{fmt(one['peak_resident_mib'][0], 3)} / "
+            + " + ".join(fmt(x, 3) for x in two["peak_resident_mib"])])
+    return table(["elements", "n", "solve_care Schur (s)", "solve_care sign (s)",
+                  "distributed, 1 process (s)", "distributed, 2 processes (s)",
+                  "sign / Lyapunov steps", "s per sign step (1 / 2 processes)",
+                  "residual (1 / 2 processes)", "residual before Newton",
+                  "‖P₂ − P₁‖/‖P₁‖", "‖P₂ − P_Schur‖/‖P_Schur‖ (Schur's error estimate)",
+                  "peak RSS, MiB (1 process / each of 2)"], body)
+
+
+# The cost model of the distributed solver (report Section 5.2): its assumptions, stated
+# there, as numbers. Network: latency and inverse bandwidth of a current cluster link.
+MODEL_LATENCY_S = 2e-6
+MODEL_SECONDS_PER_DOUBLE = 8 / 10e9
+MODEL_BLOCK = 64
+MODEL_MATRICES = 20  # n x n matrices alive at the refinement's peak (5 copies of (2n)^2)
+
+
+def distributed_model(n, processes, rate):
+    """Seconds and MiB per process of solve_care_distributed at n states on `processes`
+    (a square grid), each core at `rate` flop/s for the LU-based inverse: k = 2 log2(n) - 3
+    sign steps (the fit of the measured 12-18) and k + 1 Lyapunov steps; per inverse of
+    order N the ScaLAPACK Users' Guide's LU model, (3 + log2(P)/4) N^2/sqrt(P) doubles and
+    (6 + log2 P) N/nb messages per process, taken 3-fold for pdgetrf + pdgetri; a pdgemm of
+    order n moves 2 n^2/sqrt(P) doubles in 2 (n/nb) log2(sqrt P) messages."""
+    steps = 2 * math.log2(n) - 3
+    log_p, root_p = math.log2(processes), math.sqrt(processes)
+
+    def inverse_comm(order):
+        volume = (3 + log_p / 4) * order ** 2 / root_p
+        messages = (6 + log_p) * order / MODEL_BLOCK
+        return 3 * (volume * MODEL_SECONDS_PER_DOUBLE + messages * MODEL_LATENCY_S)
+
+    gemm_comm = (2 * n ** 2 / root_p * MODEL_SECONDS_PER_DOUBLE
+                 + 2 * n / MODEL_BLOCK * math.log2(max(root_p, 2)) * MODEL_LATENCY_S)
+    # Flops: 2 N^3 per inverse (N = 2n), 6 n^3 per Lyapunov step (an inverse, two products),
+    # ~20 n^3 for pdgels, the residuals and the Newton update.
+    flops = 16 * n ** 3 * steps + 6 * n ** 3 * (steps + 1) + 20 * n ** 3
+    compute = flops / (processes * rate)
+    comm = steps * inverse_comm(2 * n) + (steps + 1) * (inverse_comm(n) + 2 * gemm_comm)
+    memory = MODEL_MATRICES * n ** 2 * 8 / processes / 2 ** 20
+    return compute, comm, memory
+
+
+def distributed_care_model_table(argument="benchmarks/distributed"):
+    """The cost model's prediction at 1k, 4k and 16k states on 16-256 processes, with the
+    LU-inverse rate per core measured by scripts/bench-distributed (its largest size on
+    one process: 2 (2n)^3 flops per sign step over the time per step)."""
+    directory = pathlib.Path(__file__).parent / argument
+    with open(directory / "distributed_care_summary.json") as handle:
+        result = json.load(handle)
+    largest = max(result["rows"], key=lambda row: row["states"])
+    n = largest["states"]
+    rate = 2 * (2 * n) ** 3 / largest["np1"]["seconds_per_sign_step"]
+    body = []
+    for states in (1000, 4000, 16000):
+        for processes in (16, 64, 256):
+            compute, comm, memory = distributed_model(states, processes, rate)
+            body.append([str(states), str(processes), fmt(compute, 3), fmt(comm, 3),
+                         fmt(compute + comm, 3), fmt(comm / (compute + comm), 2),
+                         fmt(memory, 3)])
+    return (f"Rate of the LU-based inverse per core: {fmt(rate / 1e9, 3)} Gflop/s (measured at "
+            f"{n} states, one process; one dgemm of order 1000 runs at "
+            f"{fmt(result['gemm_gflops_per_core'], 3)} Gflop/s on the same core).\n\n"
+            + table(["states n", "processes P", "compute (s)", "communication (s)",
+                     "total (s)", "communication share", "memory per process (MiB)"], body))
+
+
 GENERATORS = {name: fn for name, fn in globals().items()
               if callable(fn) and (name.endswith("_table") or name.endswith("_table_x0")
                                    or name.startswith("section_"))}

@@ -3,6 +3,8 @@
 // block sizes 2, 16 and 64, the full grid against a 1-process grid, and the error paths
 // (each rank must throw the same error, never hang). Comparisons happen on the root after
 // every collective of a test case, with CHECK, so that a failure cannot desynchronise ranks.
+#include "beamlqr/distributed/care_distributed.hpp"
+
 #include <mpi.h>
 
 #include <catch2/catch.hpp>
@@ -14,7 +16,6 @@
 #include <vector>
 
 #include "beamlqr/control/care.hpp"
-#include "beamlqr/distributed/care_distributed.hpp"
 #include "beamlqr/distributed/distributed_matrix.hpp"
 #include "beamlqr/distributed/process_grid.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"
@@ -71,16 +72,15 @@ double relative_difference(const MatrixXd& P, const MatrixXd& reference) {
 
 // The tolerance for ||P - P_ref|| / ||P_ref|| (kForwardErrorSafety).
 double forward_tolerance(const beamlqr::control::CareResult& reference, double residual) {
-  return kForwardErrorSafety * (reference.forward_error_estimate +
-                                reference.condition_estimate * residual) +
+  return kForwardErrorSafety *
+             (reference.forward_error_estimate + reference.condition_estimate * residual) +
          static_cast<double>(reference.P.rows()) * kEpsilon;
 }
 
 beamlqr::studies::LqrProblem beam_problem(int elements) {
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = elements;
-  return beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed,
-                                            parameters);
+  return beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed, parameters);
 }
 
 beamlqr::control::CareResult reference_solution(const MatrixXd& A, const MatrixXd& B,
@@ -171,8 +171,8 @@ TEST_CASE("solve_care_distributed: the full grid and a 1-process grid agree to r
     check_against_reference(single, reference);
     const double difference = relative_difference(full.P, single.P);
     // Both are within their forward error of the exact P; the bound holds for either.
-    CHECK(difference <= forward_tolerance(reference, std::max(full.relative_residual,
-                                                              single.relative_residual)));
+    CHECK(difference <=
+          forward_tolerance(reference, std::max(full.relative_residual, single.relative_residual)));
     CHECK(full.iterations == single.iterations);
     WARN("1 vs " << world_size() << " processes: ||P_N - P_1||_F / ||P_1||_F = " << difference
                  << ", residuals " << single.relative_residual << " and "
@@ -249,18 +249,15 @@ TEST_CASE("solve_care_distributed: bad input throws the same error on every rank
     if (grid.rank() == grid.size() - 1 && A.local_rows() > 0 && A.local_cols() > 0) {
       A.local()(0, 0) = std::numeric_limits<double>::infinity();
     }
-    const std::string message =
-        invalid_argument_of([&] { (void)solve_care_distributed(A, G, Q); });
+    const std::string message = invalid_argument_of([&] { (void)solve_care_distributed(A, G, Q); });
     CHECK_THAT(message, Catch::Contains("non-finite"));
     CHECK(same_on_all_ranks(message));
   }
   SECTION("distributed matrices of different sizes") {
     const DistributedMatrix A = DistributedMatrix::scatter(grid, problem.A);
-    const DistributedMatrix G =
-        DistributedMatrix::scatter(grid, MatrixXd::Identity(n + 1, n + 1));
+    const DistributedMatrix G = DistributedMatrix::scatter(grid, MatrixXd::Identity(n + 1, n + 1));
     const DistributedMatrix Q = DistributedMatrix::scatter(grid, problem.Q);
-    const std::string message =
-        invalid_argument_of([&] { (void)solve_care_distributed(A, G, Q); });
+    const std::string message = invalid_argument_of([&] { (void)solve_care_distributed(A, G, Q); });
     CHECK_THAT(message, Catch::Contains("must be n x n"));
     CHECK(same_on_all_ranks(message));
   }

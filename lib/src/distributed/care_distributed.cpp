@@ -259,12 +259,10 @@ void require_symmetric(const DistributedMatrix& M, const char* name) {
   add(-1.0, M, whole(M), true, 1.0, difference, whole(difference));
   const double asymmetry = norm(difference, whole(difference), 'M');
   const double scale = norm(M, whole(M), 'M');
-  const double tolerance =
-      4.0 * (M.rows() + 4) * std::numeric_limits<double>::epsilon() * scale;
+  const double tolerance = 4.0 * (M.rows() + 4) * std::numeric_limits<double>::epsilon() * scale;
   require_on_all(M.grid().communicator(), !(asymmetry <= tolerance),
                  std::string("solve_care_distributed: ") + name +
-                     " is not symmetric (max |M - M^T| = " +
-                     control::detail::to_text(asymmetry) +
+                     " is not symmetric (max |M - M^T| = " + control::detail::to_text(asymmetry) +
                      ", max |M| = " + control::detail::to_text(scale) + ")");
 }
 
@@ -313,8 +311,7 @@ DistributedCareResult solve_care_distributed(const ProcessGrid& grid,
   return result;
 }
 
-DistributedCareResult solve_care_distributed(const DistributedMatrix& A,
-                                             const DistributedMatrix& G,
+DistributedCareResult solve_care_distributed(const DistributedMatrix& A, const DistributedMatrix& G,
                                              const DistributedMatrix& Q,
                                              const DistributedCareOptions& options) {
   check_options(options);
@@ -326,12 +323,11 @@ DistributedCareResult solve_care_distributed(const DistributedMatrix& A,
   const auto size_text = [](const DistributedMatrix& M) {
     return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
   };
-  require_on_all(comm, A.cols() != n || G.rows() != n || G.cols() != n || Q.rows() != n ||
-                           Q.cols() != n,
+  require_on_all(comm,
+                 A.cols() != n || G.rows() != n || G.cols() != n || Q.rows() != n || Q.cols() != n,
                  "solve_care_distributed: A, G and Q must be n x n, got " + size_text(A) + ", " +
                      size_text(G) + " and " + size_text(Q));
-  require_on_all(comm,
-                 !detail::all_finite(A) || !detail::all_finite(G) || !detail::all_finite(Q),
+  require_on_all(comm, !detail::all_finite(A) || !detail::all_finite(G) || !detail::all_finite(Q),
                  "solve_care_distributed: A, G or Q has non-finite entries");
   require_symmetric(G, "G");
   require_symmetric(Q, "Q");

@@ -74,9 +74,8 @@ void add_to_diagonal(DistributedMatrix& M, Block b, double value) {
 double norm(const DistributedMatrix& M, Block b, char which) {
   const ProcessGrid& grid = M.grid();
   // PDLANGE's WORK: LOCc(N + offset) for '1'; none for 'F'.
-  const int columns =
-      local_size(b.cols + b.col % grid.block_size(), grid.block_size(), grid.my_col(),
-                 grid.process_cols());
+  const int columns = local_size(b.cols + b.col % grid.block_size(), grid.block_size(),
+                                 grid.my_col(), grid.process_cols());
   std::vector<double> work(static_cast<std::size_t>(columns) + kQueryPadding);
   const int ia = b.row + 1, ja = b.col + 1;
   const char kind[2] = {which, '\0'};
@@ -120,8 +119,8 @@ bool invert(DistributedMatrix& M, double& log_abs_determinant) {
   const int liwork = workspace_size(iwork_query[0], rows + cols + 2L * block);
   std::vector<double> work(static_cast<std::size_t>(lwork));
   std::vector<int> iwork(static_cast<std::size_t>(liwork));
-  pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work.data(),
-           &lwork, iwork.data(), &liwork, &info);
+  pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work.data(), &lwork,
+           iwork.data(), &liwork, &info);
   return !any_on(grid.communicator(), info != 0) && all_finite(M);
 }
 
@@ -131,15 +130,15 @@ bool least_squares(DistributedMatrix& A, DistributedMatrix& B) {
   std::vector<double> work_query(kQueryPadding, 0.0);
   const int query = -1;
   int info = 0;
-  pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(),
-          &one, &one, B.descriptor_data(), work_query.data(), &query, &info, 1);
+  pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(), &one,
+          &one, B.descriptor_data(), work_query.data(), &query, &info, 1);
   // PDGELS's minimum is below LTAU + (LOCr(M) + LOCc(N) + LOCc(NRHS) + 2 NB) NB.
   const long local_extent =
       A.local_rows() + A.local_cols() + B.local_cols() + B.local_rows() + 2L * block;
   const int lwork = workspace_size(work_query[0], (local_extent + block) * block);
   std::vector<double> work(static_cast<std::size_t>(lwork));
-  pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(),
-          &one, &one, B.descriptor_data(), work.data(), &lwork, &info, 1);
+  pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(), &one,
+          &one, B.descriptor_data(), work.data(), &lwork, &info, 1);
   return !any_on(grid.communicator(), info != 0) && all_finite(B);
 }
 

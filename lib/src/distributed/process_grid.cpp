@@ -73,6 +73,10 @@ ProcessGrid::ProcessGrid(ProcessGrid&& other) noexcept
       rank_(other.rank_) {}
 
 ProcessGrid::~ProcessGrid() {
+  // After MPI_Finalize nothing can be released (a grid that outlived it: the caller's error).
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (finalized) return;
   if (context_ >= 0) Cblacs_gridexit(context_);
   if (system_handle_ >= 0) Cfree_blacs_system_handle(system_handle_);
 }

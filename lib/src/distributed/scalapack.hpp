@@ -14,8 +14,7 @@ extern "C" {
 int Csys2blacs_handle(MPI_Comm comm);
 void Cfree_blacs_system_handle(int handle);
 void Cblacs_gridinit(int* context, const char* order, int process_rows, int process_cols);
-void Cblacs_gridinfo(int context, int* process_rows, int* process_cols, int* my_row,
-                     int* my_col);
+void Cblacs_gridinfo(int context, int* process_rows, int* process_cols, int* my_row, int* my_col);
 void Cblacs_gridexit(int context);
 
 // Tools.
@@ -41,8 +40,8 @@ void pdtran_(const int* m, const int* n, const double* alpha, const double* a, c
 void pdgemr2d_(const int* m, const int* n, const double* a, const int* ia, const int* ja,
                const int* desca, double* b, const int* ib, const int* jb, const int* descb,
                const int* context);
-void pdgetrf_(const int* m, const int* n, double* a, const int* ia, const int* ja,
-              const int* desca, int* ipiv, int* info);
+void pdgetrf_(const int* m, const int* n, double* a, const int* ia, const int* ja, const int* desca,
+              int* ipiv, int* info);
 void pdgetri_(const int* n, double* a, const int* ia, const int* ja, const int* desca,
               const int* ipiv, double* work, const int* lwork, int* iwork, const int* liwork,
               int* info);

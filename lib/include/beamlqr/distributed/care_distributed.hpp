@@ -43,10 +43,10 @@ struct DistributedCareResult {
   double unrefined_relative_residual = std::numeric_limits<double>::quiet_NaN();
   /// ||P0 - P0^T||_F / ||P0||_F of the least-squares P0, before symmetrization.
   double symmetry_defect = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;             ///< sign steps on the Hamiltonian
-  int refinement_steps = 0;       ///< accepted Newton-Kleinman steps
-  int lyapunov_iterations = 0;    ///< sign steps of the Newton steps' Lyapunov equations
-  double sign_seconds = 0.0;      ///< wall time of the Hamiltonian's sign iteration
+  int iterations = 0;               ///< sign steps on the Hamiltonian
+  int refinement_steps = 0;         ///< accepted Newton-Kleinman steps
+  int lyapunov_iterations = 0;      ///< sign steps of the Newton steps' Lyapunov equations
+  double sign_seconds = 0.0;        ///< wall time of the Hamiltonian's sign iteration
   double refinement_seconds = 0.0;  ///< wall time of the Newton steps and their residuals
   /// Success; NoConvergence: the sign iteration hit max_iterations (P is from the last
   /// iterate, unrefined); NumericalIssue: the closed loop's sign, from the Newton step's
