@@ -128,9 +128,12 @@ endif()
 # and oversubscribe, and keeps OpenBLAS to one thread per process.
 if(BEAMLQR_DISTRIBUTED_ENABLED)
   add_executable(distributed_tests distributed/mpi_catch_main.cpp
-                                   distributed/care_distributed_test.cpp)
+                                   distributed/care_distributed_test.cpp
+                                   distributed/sign_function_test.cpp)
   target_link_libraries(distributed_tests PRIVATE beamlqr::distributed beamlqr::studies
                         Catch2::Catch2 beamlqr_warnings)
+  # The sign iteration's test reaches the module's private header.
+  target_include_directories(distributed_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/distributed)
   if(TARGET beamlqr_carex)
     target_link_libraries(distributed_tests PRIVATE beamlqr_carex)
     target_compile_definitions(distributed_tests PRIVATE BEAMLQR_HAVE_CAREX)

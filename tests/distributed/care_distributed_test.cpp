@@ -118,7 +118,6 @@ void check_against_reference(const DistributedCareResult& result,
                              const beamlqr::control::CareResult& reference) {
   CHECK(result.info == ComputationInfo::Success);
   CHECK(result.relative_residual <= kResidualTarget);
-  CHECK(result.refinement_steps >= 0);
   if (world_rank() == 0) {
     REQUIRE(result.P.rows() == reference.P.rows());
     CHECK(relative_difference(result.P, reference.P) <=
@@ -148,6 +147,10 @@ TEST_CASE("solve_care_distributed: the beam's distributed-actuator CARE as solve
       INFO(result.report());
       CHECK(result.iterations > 0);
       CHECK(result.lyapunov_iterations > 0);
+      // The Newton step is accepted and reduces the sign method's residual (4e-15 to 9e-14
+      // on these models) to the round-off floor.
+      CHECK(result.refinement_steps >= 1);
+      CHECK(result.relative_residual < result.unrefined_relative_residual);
       check_against_reference(result, reference);
     }
   }
