@@ -1,5 +1,6 @@
 #include "beamlqr/distributed/care_distributed.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
