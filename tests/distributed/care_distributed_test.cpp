@@ -291,6 +291,27 @@ TEST_CASE("solve_care_distributed: bad input throws the same error on every rank
     CHECK_THAT(message, Catch::Contains("max_iterations"));
     CHECK(same_on_all_ranks(message));
   }
+  SECTION("A, G and Q on different grids") {
+    const ProcessGrid other = ProcessGrid::squarest(MPI_COMM_WORLD, 4);
+    const DistributedMatrix A = DistributedMatrix::scatter(grid, problem.A);
+    const DistributedMatrix G = DistributedMatrix::scatter(other, MatrixXd::Identity(n, n));
+    const DistributedMatrix Q = DistributedMatrix::scatter(grid, problem.Q);
+    const std::string message = invalid_argument_of([&] { (void)solve_care_distributed(A, G, Q); });
+    CHECK_THAT(message, Catch::Contains("same grid"));
+    CHECK(same_on_all_ranks(message));
+  }
+  SECTION("an empty matrix to scatter") {
+    const std::string message =
+        invalid_argument_of([&] { (void)DistributedMatrix::scatter(grid, MatrixXd(0, 3)); });
+    CHECK_THAT(message, Catch::Contains("empty"));
+    CHECK(same_on_all_ranks(message));
+  }
+  SECTION("a block size below 1") {
+    const std::string message =
+        invalid_argument_of([] { ProcessGrid(MPI_COMM_WORLD, 1, world_size(), 0); });
+    CHECK_THAT(message, Catch::Contains("must all be >= 1"));
+    CHECK(same_on_all_ranks(message));
+  }
   SECTION("a grid that does not fit the communicator") {
     const std::string message =
         invalid_argument_of([] { ProcessGrid(MPI_COMM_WORLD, world_size() + 1, 1, 4); });
