@@ -72,3 +72,16 @@ TEST_CASE("lyapunov_sign_function: an unstable F has sign(F) + I of norm >= 1", 
     CHECK((sign + MatrixXd::Identity(kOrder, kOrder)).cwiseAbs().colwise().sum().maxCoeff() >= 1.0);
   }
 }
+
+TEST_CASE("lyapunov_sign_function: a zero right-hand side gives X = 0", "[distributed]") {
+  std::srand(19);
+  const MatrixXd F = -2.0 * MatrixXd::Identity(kOrder, kOrder) + perturbation(0.3);
+  const ProcessGrid grid = ProcessGrid::squarest(MPI_COMM_WORLD, 8);
+  DistributedMatrix F_distributed = DistributedMatrix::scatter(grid, F);
+  DistributedMatrix C_distributed(grid, kOrder, kOrder);
+  const beamlqr::distributed::detail::SignIteration iteration =
+      beamlqr::distributed::detail::lyapunov_sign_function(F_distributed, C_distributed, 50);
+  const MatrixXd solution = C_distributed.gather();
+  CHECK(iteration.info == ComputationInfo::Success);
+  if (grid.is_root()) CHECK(solution.norm() == 0.0);
+}

@@ -18,12 +18,15 @@ constexpr double kScalingOffStep = 1e-2;
 // d_k^2 <= order eps (Higham 2008, sec. 5.8).
 double stopping_step(int order) { return std::sqrt(static_cast<double>(order) * kEpsilon); }
 
-// ||next - previous||_1 / ||next||_1, through `work`.
+// ||next - previous||_1 / ||next||_1, through `work`; the absolute step for a zero iterate
+// (a Lyapunov right-hand side that is exactly zero stays zero).
 double relative_step(const DistributedMatrix& next, const DistributedMatrix& previous,
                      DistributedMatrix& work) {
   add(1.0, next, whole(next), false, 0.0, work, whole(work));
   add(-1.0, previous, whole(previous), false, 1.0, work, whole(work));
-  return norm(work, whole(work), '1') / norm(next, whole(next), '1');
+  const double next_norm = norm(next, whole(next), '1');
+  const double step = norm(work, whole(work), '1');
+  return next_norm > 0.0 ? step / next_norm : step;
 }
 
 }  // namespace

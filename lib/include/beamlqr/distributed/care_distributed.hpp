@@ -22,8 +22,10 @@ struct DistributedCareOptions {
   /// root and broadcast. Distributed input: its block scaling P = 2^2k P' only (the diagonal
   /// balancing is a sequential sweep and is not done distributed).
   bool balance = true;
-  int max_iterations = 100;      ///< sign steps before info = NoConvergence
-  int max_refinement_steps = 3;  ///< Newton-Kleinman steps at most; the first is always taken
+  int max_iterations = 100;  ///< sign steps before info = NoConvergence
+  /// Newton-Kleinman steps at most. When >= 1 the first is always taken, whatever the
+  /// residual: its Lyapunov iteration is also the test that P is stabilizing.
+  int max_refinement_steps = 3;
   /// Refine while the relative residual (caller's or balanced coordinates) exceeds this;
   /// the acceptance rule of control::solve_care.
   double refinement_target = 4.0 * std::numeric_limits<double>::epsilon();
