@@ -522,6 +522,46 @@ def distributed_care_table(argument="benchmarks/distributed"):
                   "peak RSS, MiB (1 process / each of 2)"], body)
 
 
+def care_threads_table(argument="benchmarks/threads"):
+    """solve_care's methods on one thread and on every core (bench_care_threads, Google
+    Benchmark JSON files in the folder, relative to this file): wall time, residual and the
+    forward error estimate per element count, method and thread count."""
+    directory = pathlib.Path(__file__).parent / argument
+    rows = {}
+    for path in sorted(directory.glob("*.json")):
+        for run in json.loads(path.read_text())["benchmarks"]:
+            method = run["name"].split("/")[0]
+            key = (int(run["elements"]), int(run["states"]))
+            rows.setdefault(key, {})[(method, int(run["threads"]))] = run
+    methods = ["Schur", "SignFunction", "Doubling"]
+    body = []
+    for (elements, states), runs in sorted(rows.items()):
+        cells = [str(elements), str(states)]
+        for method in methods:
+            for threads in (1, 2):
+                run = runs.get((method, threads))
+                cells.append("–" if run is None else fmt(run["real_time"], 3))
+        schur = runs.get(("Schur", 2)) or runs.get(("Schur", 1))
+        cells += [fmt(schur["relative_residual"], 2), fmt(schur["forward_error"], 2)]
+        body.append(cells)
+    return table(["elements", "n", "Schur, 1 thread (s)", "Schur, 2 (s)", "sign, 1 (s)",
+                  "sign, 2 (s)", "doubling, 1 (s)", "doubling, 2 (s)",
+                  "residual (Schur)", "error estimate (Schur)"], body)
+
+
+def section_care_threads_headline(argument="benchmarks/threads"):
+    """The largest Schur row of bench_care_threads as one sentence."""
+    directory = pathlib.Path(__file__).parent / argument
+    runs = [run for path in sorted(directory.glob("*.json"))
+            for run in json.loads(path.read_text())["benchmarks"]
+            if run["name"].startswith("Schur/")]
+    run = max(runs, key=lambda r: (r["elements"], r["threads"]))
+    return (f"the Schur method solves {int(run['elements'])} elements ({int(run['states'])} "
+            f"states) in {fmt(run['real_time'], 3)} s on {int(run['threads'])} cores, relative "
+            f"residual {fmt(run['relative_residual'], 2)}, forward error estimate "
+            f"{fmt(run['forward_error'], 2)} (the problem's condition times the residual)")
+
+
 # The cost model of the distributed solver (report Section 5.2): its assumptions, stated
 # there, as numbers. Network: latency and inverse bandwidth of a current cluster link.
 MODEL_LATENCY_S = 2e-6

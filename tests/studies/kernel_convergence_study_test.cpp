@@ -86,12 +86,24 @@ TEST_CASE("the fitted delta weight converges as h^4 to the symbol's", "[studies]
 
 TEST_CASE("the position kernel's width and tails follow the infinite beam's symbol", "[studies]") {
   studies::KernelWidthSpec spec;
-  spec.control_weights = {1e-16, 1.0};
+  spec.control_weights = {1e-20, 1e-16, 1e-12, 1.0};
   spec.fem_elements = 160;
   spec.grid_points = 4001;
   const studies::KernelWidthResult run = studies::run_kernel_width_study(spec);
-  REQUIRE(run.samples.size() == 2);
-  const studies::KernelWidthSample& local = run.samples[0];  // lambda = 100
+  REQUIRE(run.samples.size() == 4);
+  // lambda = 316: the FWHM (0.0103) is under two elements of this mesh, so only the PDE kernel
+  // is held to the prediction.
+  const studies::KernelWidthSample& narrow = run.samples[0];
+  REQUIRE(narrow.analytic.tail.extrema >= 3);
+  CHECK(narrow.analytic.tail.decay_rate == Approx(narrow.predicted.decay_rate).epsilon(0.01));
+  CHECK(narrow.analytic.tail.wavenumber == Approx(narrow.predicted.wavenumber).epsilon(0.02));
+  CHECK(narrow.analytic.fwhm == Approx(narrow.predicted.fwhm).epsilon(0.01));
+  // lambda = 31.6: the tail reaches the clamps before it can be fitted, the width still
+  // follows the infinite beam (reflection exp(-alpha / 2) ~ 2.5e-3).
+  const studies::KernelWidthSample& wide = run.samples[2];
+  CHECK(wide.analytic.fwhm == Approx(wide.predicted.fwhm).epsilon(0.01));
+  CHECK(wide.fem.fwhm == Approx(wide.predicted.fwhm).epsilon(0.01));
+  const studies::KernelWidthSample& local = run.samples[1];  // lambda = 100
   for (const studies::KernelShape* shape : {&local.analytic, &local.fem}) {
     // The s^(-3/2) exp(-alpha s) law has O(1/(lambda s)) corrections, a few percent at
     // lambda s >= 10 (kWidthTailStart): 1 % on the rate, 2 % on the oscillation; the peak and
@@ -105,7 +117,7 @@ TEST_CASE("the position kernel's width and tails follow the infinite beam's symb
   // c = 1 (the paper's normalised problem): lambda L = 1 < k_1, the kernel is ~ G / 2, as
   // wide as the beam allows; the infinite beam's width (3.3) does not apply, and there is no
   // exponential tail on the beam.
-  const studies::KernelWidthSample& global = run.samples[1];
+  const studies::KernelWidthSample& global = run.samples[3];
   CHECK(global.analytic.fwhm < global.predicted.fwhm / 5);
   CHECK(global.analytic.fwhm == Approx(global.fem.fwhm).epsilon(1e-3));
   CHECK(std::isnan(global.analytic.tail.decay_rate));
