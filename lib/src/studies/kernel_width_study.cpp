@@ -53,8 +53,9 @@ double KernelWidthSpec::estimated_bytes() const {
   double smallest = 1.0;
   for (const double c : control_weights) smallest = std::min(smallest, c);
   const double modes = control_weights.empty() ? 1.0 : truncation(smallest);
-  return kBytesPerDouble * std::max({grid * dofs + kDenseMatricesAtPeak * dofs * dofs, grid * modes,
-                                     grid * 2.0 * static_cast<double>(control_weights.size())});
+  return kBytesPerDouble *
+         (grid * dofs + std::max(kDenseMatricesAtPeak * dofs * dofs, grid * modes) +
+          grid * 2.0 * static_cast<double>(control_weights.size()));
 }
 
 void KernelWidthSpec::validate() const {

@@ -40,8 +40,9 @@ struct KernelWidthSpec {
   /// k ~ lambda by a factor 4, where the neglected weights are O((lambda / k)^12).
   [[nodiscard]] static int truncation(double control_weight);
 
-  /// Bytes at the peak: the FEM basis on the grid (grid x 2 N_e), the structural LQR, or the
-  /// analytic mode table (grid x N_tr of the smallest c).
+  /// Bytes at the peak: the FEM basis on the grid (grid x 2 N_e), alive through the sweep,
+  /// with the larger of the structural LQR and the analytic mode table (grid x N_tr of the
+  /// smallest c), and the two profile tables.
   [[nodiscard]] double estimated_bytes() const;
 
   /// @throws std::invalid_argument naming the first bad field: an empty or non-positive c,
