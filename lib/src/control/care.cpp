@@ -498,14 +498,8 @@ CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matri
               options.method == CareMethod::Doubling,
           "solve_care: options.method = " + std::to_string(static_cast<int>(options.method)) +
               " is not a CareMethod");
-  require(options.max_iterations >= 1, "solve_care: options.max_iterations must be >= 1, got " +
-                                           std::to_string(options.max_iterations));
-  require(options.max_refinement_steps >= 0,
-          "solve_care: options.max_refinement_steps must be >= 0, got " +
-              std::to_string(options.max_refinement_steps));
-  require(options.refinement_target >= 0.0,
-          "solve_care: options.refinement_target must be >= 0, got " +
-              detail::to_text(options.refinement_target));
+  detail::require_iteration_options("solve_care", options.max_iterations,
+                                    options.max_refinement_steps, options.refinement_target);
   const RiccatiData data = prepare(A, B, Q, R, N);
   // X solves the equation with (Q, N, R) iff X / s solves it with (Q, N, R) / s: a power of
   // two s near sqrt(||Q|| ||R||) brings weights of any magnitude near unit scale, exactly.

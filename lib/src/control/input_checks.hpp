@@ -42,4 +42,17 @@ inline bool positive_definite(const Eigen::LLT<Eigen::MatrixXd>& cholesky,
          static_cast<double>(M.rows()) * std::numeric_limits<double>::epsilon() * scale;
 }
 
+/// Throws std::invalid_argument naming `function` unless the iteration options of a Riccati
+/// solver are usable: at least one step, no negative refinement count or target.
+inline void require_iteration_options(const std::string& function, int max_iterations,
+                                      int max_refinement_steps, double refinement_target) {
+  require(max_iterations >= 1, function + ": options.max_iterations must be >= 1, got " +
+                                   std::to_string(max_iterations));
+  require(max_refinement_steps >= 0, function +
+                                         ": options.max_refinement_steps must be >= 0, got " +
+                                         std::to_string(max_refinement_steps));
+  require(refinement_target >= 0.0,
+          function + ": options.refinement_target must be >= 0, got " + to_text(refinement_target));
+}
+
 }  // namespace beamlqr::control::detail

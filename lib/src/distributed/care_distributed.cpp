@@ -115,14 +115,9 @@ NewtonStep newton_step(const BalancedEquation& eq, const DistributedMatrix& P,
 }
 
 void check_options(const DistributedCareOptions& options) {
-  require(options.max_iterations >= 1,
-          "solve_care_distributed: options.max_iterations must be >= 1, got " +
-              std::to_string(options.max_iterations));
-  require(options.max_refinement_steps >= 0,
-          "solve_care_distributed: options.max_refinement_steps must be >= 0, got " +
-              std::to_string(options.max_refinement_steps));
-  require(options.refinement_target >= 0.0,
-          "solve_care_distributed: options.refinement_target must be >= 0");
+  control::detail::require_iteration_options("solve_care_distributed", options.max_iterations,
+                                             options.max_refinement_steps,
+                                             options.refinement_target);
 }
 
 // The solver on the caller's A, G, Q (distributed) and the replicated balancing d.
