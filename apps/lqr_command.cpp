@@ -404,7 +404,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
   summary["slowest_mode_frequency_rad_s"] = performance.slowest_mode_frequency;
   summary["lyapunov_relative_residual"] = performance.lyapunov_relative_residual;
   summary["are"] = {{"relative_residual", lqr.relative_residual},
-                    {"seconds", result.care_seconds},
+                    {"seconds", result.seconds.care},
                     {"method", control::to_string(lqr.method)},
                     {"iterations", lqr.iterations},
                     {"newton_steps", lqr.refinement_steps},
@@ -412,6 +412,13 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
                     {"forward_error_estimate", lqr.forward_error_estimate},
                     {"symmetry_defect", lqr.symmetry_defect},
                     {"info", to_string(lqr.info)}};
+  const studies::LqrStudyTimings &seconds = result.seconds;
+  summary["phase_seconds"] = {{"care", seconds.care},
+                              {"performance", seconds.performance},
+                              {"responses", seconds.responses},
+                              {"saturated", seconds.saturated},
+                              {"cross_check", seconds.cross_check},
+                              {"bands", seconds.bands}};
   if (result.saturated) {
     summary["saturation"] = {
         {"limit", spec.saturation_limit},

@@ -6,8 +6,8 @@ namespace beamlqr::cli {
 namespace {
 
 // Rates fitted on the reference machine, one core, rounded up: seconds per unit of work.
-constexpr double kLqrStudyPerStateCubed = 1.0e-7;
-constexpr double kCrossCheckPerElementFourth = 8.0e-9;
+constexpr double kLqrStudyPerStateCubed = 5.0e-8;
+constexpr double kCrossCheckPerPeriodStateSquared = 7.0e-9;
 constexpr double kResponsePerSampleStateSquared = 3.0e-9;
 constexpr double kLocalityPerStateCubedPerSolve = 1.5e-8;
 constexpr double kSaturatedPerElementCubedPerSecond = 8.0e-6;
@@ -22,11 +22,24 @@ double fourth(double value) { return cube(value) * value; }
 double states(double elements) { return 4.0 * elements; }  // w, w' at the free nodes, rates
 double dofs(double elements) { return 2.0 * elements; }
 
+// Periods of the highest mode in the cross-check window: omega_max ~ 45.8 N_e^2 rad/s for
+// the paper's beam (Table 1), and the window is min(0.02 s, 400 periods).
+double cross_check_periods(double elements) {
+  constexpr double kHighestFrequencyPerElementSquared = 45.8;
+  constexpr double kWindowSeconds = 0.02;
+  constexpr double kMaxPeriods = 400.0;
+  constexpr double kTwoPi = 6.283185307179586;
+  const double periods =
+      kWindowSeconds * kHighestFrequencyPerElementSquared * elements * elements / kTwoPi;
+  return periods < kMaxPeriods ? periods : kMaxPeriods;
+}
+
 }  // namespace
 
 double dense_lqr_study_seconds(double elements, double scenario_factor) {
   return scenario_factor * kLqrStudyPerStateCubed * cube(states(elements)) +
-         kCrossCheckPerElementFourth * fourth(elements);
+         kCrossCheckPerPeriodStateSquared * cross_check_periods(elements) * states(elements) *
+             states(elements);
 }
 
 double response_samples_seconds(double elements, double samples) {

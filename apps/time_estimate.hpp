@@ -12,8 +12,9 @@ namespace beamlqr::cli {
 
 /// The dense LQR study of the finite element beam (Riccati equation, banded gains, responses),
 /// per state cubed (4 (N_e - 1) states for clamped ends), at the distributed scenario's fitted
-/// rate times `scenario_factor`; and its cross-check by GSL's rk8pd over a fixed window, whose
-/// steps grow with the highest frequency (~N_e^2) and cost a dense product each (~N_e^2).
+/// rate times `scenario_factor`; and its cross-check by GSL's rk8pd over the shorter of 0.02 s
+/// and 400 periods of the highest mode (lqr_study.hpp): steps ~ periods (~N_e^2 up to 52
+/// elements, then constant), a dense product each (~N_e^2).
 [[nodiscard]] double dense_lqr_study_seconds(double elements, double scenario_factor = 1.0);
 
 /// Propagating three responses (closed, open, cross-checked) to `samples` output times: a

@@ -75,7 +75,8 @@ beamlqr_add_module(studies
           src/studies/kernel_study.cpp src/studies/fem_validation_study.cpp
           src/studies/gauss_legendre.cpp src/studies/kernel_study_support.cpp
           src/studies/kernel_convergence_study.cpp src/studies/kernel_width_study.cpp
-  DEPENDS core analytic fem control sim analysis)
+  DEPENDS core analytic fem control sim analysis
+  PRIVATE_LIBS Boost::headers)
 
 beamlqr_add_module(sim
   SOURCES src/sim/linear_propagation.cpp src/sim/control_law.cpp src/sim/ode_integration.cpp

@@ -122,7 +122,7 @@ const std::vector<BadInput> kBadInputs = {
     {"convergence --width-grid 100000001", "the run needs about"},
     // Every command estimates its time too and refuses a run above --max-time (one hour by
     // default) with the estimate, before computing.
-    {"lqr --elements 1000 --max-memory 8", "lqr: estimated to take about"},
+    {"lqr --elements 1000 --max-memory 8 --max-time 600", "lqr: estimated to take about"},
     {"lqr --scenario point --saturation 0.01 --elements 400", "lqr: estimated to take about"},
     {"locality --elements 400,500", "locality: estimated to take about"},
     {"kernel --ntr $(seq -s, 5 5 5000) --grid 2001 --max-time 60",

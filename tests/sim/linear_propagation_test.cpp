@@ -3,6 +3,8 @@
 // orthogonal change of coordinates, and a defective double integrator.
 #include "beamlqr/sim/linear_propagation.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -258,4 +260,48 @@ TEST_CASE("a single output time returns the initial state", "[sim]") {
     CHECK(result.states.col(0) == Eigen::VectorXd(x0));
     CHECK(result.info == beamlqr::ComputationInfo::Success);
   }
+}
+
+TEST_CASE("one LinearPropagator serves several grids and initial states", "[sim]") {
+  const Eigen::MatrixXd A = modal_system(kStiffModes);
+  const Eigen::Index n = A.rows();
+  const beamlqr::sim::LinearPropagator propagator(A);
+  for (const Eigen::VectorXd& times : {Eigen::VectorXd(Eigen::VectorXd::LinSpaced(601, 0.0, 3.0)),
+                                       Eigen::VectorXd(Eigen::VectorXd::LinSpaced(11, 0.5, 0.6))}) {
+    for (const Eigen::VectorXd& x0 : {Eigen::VectorXd(Eigen::VectorXd::Ones(n)),
+                                      Eigen::VectorXd(Eigen::VectorXd::Unit(n, 2))}) {
+      const Trajectory reused = propagator.propagate(x0, times);
+      const Trajectory fresh = propagate_linear(A, x0, times);
+      // The same factorization and the same arithmetic: identical to the last bit.
+      CHECK(reused.states == fresh.states);
+      CHECK(reused.info == beamlqr::ComputationInfo::Success);
+      CHECK(reused.eigenvector_condition == propagator.eigenvector_condition());
+    }
+  }
+  CHECK_THROWS_WITH(propagator.propagate(Eigen::VectorXd::Ones(n + 1), Eigen::Vector2d(0.0, 1.0)),
+                    Catch::Contains("x0 has"));
+}
+
+TEST_CASE("the real-form eigenvector condition is that of the complex eigenvectors", "[sim]") {
+  // Real and complex eigenvalues mixed: a damped oscillator pair, two real poles, a rotation.
+  Eigen::MatrixXd A(6, 6);
+  A << -0.1, 3.0, 0.2, 0.0, 1.0, 0.0,  //
+      -3.0, -0.1, 0.0, 0.4, 0.0, 0.3,  //
+      0.0, 0.0, -2.0, 0.5, 0.0, 0.0,   //
+      0.0, 0.0, 0.0, -5.0, 0.0, 0.0,   //
+      0.0, 0.0, 0.0, 0.0, -0.3, 7.0,   //
+      0.0, 0.0, 0.3, 0.0, -7.0, -0.3;
+  const beamlqr::sim::LinearPropagator propagator(A);
+  // Reference: Eigen's complex unit-column eigenvectors. A is its own balanced matrix (every
+  // off-diagonal row and column norm within the factor 2 Parlett-Reinsch accepts, or zero).
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(A);
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(eigen.eigenvectors());
+  const Eigen::VectorXd sigma = svd.singularValues();
+  const double expected = sigma(0) / sigma(sigma.size() - 1);
+  INFO("expected " << expected << ", got " << propagator.eigenvector_condition());
+  // The identity cond_2(V) = cond_2(V_real S) is exact; the two eigensolvers are backward
+  // stable (||E|| ~ n eps ||A||), and with eigenvalue gaps >= ||A|| / 25 the unit
+  // eigenvectors, and so cond_2(V), move by ~25 cond_2(V)^2 n eps.
+  CHECK(std::abs(propagator.eigenvector_condition() - expected) <=
+        64.0 * expected * expected * 6.0 * kEps);
 }

@@ -341,3 +341,30 @@ TEST_CASE("banded loops: the same poles from the nodal second-order model", "[st
     CHECK_FALSE(results[4].performance.stabilizing);  // k = 32
   }
 }
+
+TEST_CASE("simulate_linear_responses: one factorization, the responses of each grid",
+          "[studies][response]") {
+  const BeamStudy study = small_study(LqrScenario::Point, 6);
+  const MatrixXd gain = lqr_of(study).gain;
+  beamlqr::studies::ResponseOptions horizon, window;
+  horizon.horizon_s = 0.5;
+  horizon.samples = 301;
+  window.horizon_s = 0.01;
+  window.samples = 21;
+  const std::vector<beamlqr::studies::ClosedLoopResponse> both =
+      beamlqr::studies::simulate_linear_responses(study, gain, {horizon, window});
+  REQUIRE(both.size() == 2);
+  // Each grid's response is the one simulate_linear_response computes alone, bit for bit.
+  for (const auto& [response, options] :
+       {std::pair{&both[0], horizon}, std::pair{&both[1], window}}) {
+    const beamlqr::studies::ClosedLoopResponse alone =
+        beamlqr::studies::simulate_linear_response(study, gain, options);
+    CHECK(response->trajectory.states == alone.trajectory.states);
+    CHECK(response->energy == alone.energy);
+    CHECK(response->inputs == alone.inputs);
+  }
+  beamlqr::studies::ResponseOptions bad = window;
+  bad.samples = 1;
+  CHECK_THROWS_WITH(beamlqr::studies::simulate_linear_responses(study, gain, {horizon, bad}),
+                    Catch::Contains("samples"));
+}

@@ -133,6 +133,35 @@ TEST_CASE("Field costs: nodal loads and a control field are one optimal control 
   CHECK((F1 - F1.transpose()).norm() <= tolerance * F1.norm());
 }
 
+TEST_CASE("run_lqr_study: the cross-check window is capped at a number of periods",
+          "[studies][lqr_study]") {
+  LqrStudySpec spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
+  spec.cross_check_max_periods = 0.5;
+  const LqrStudyResult result = beamlqr::studies::run_lqr_study(spec);
+  const double period = 2.0 * std::acos(-1.0) / result.study.modal.frequencies.maxCoeff();
+  // Half a period of the six-element beam's highest mode is shorter than 0.005 s.
+  REQUIRE(0.5 * period < spec.cross_check_window_s);
+  CHECK(result.cross_check.window_s == 0.5 * period);
+  CHECK(result.cross_check.agrees);
+  CHECK(result.cross_check.steps > 0);
+  spec.cross_check_max_periods = 1e9;
+  CHECK(beamlqr::studies::run_lqr_study(spec).cross_check.window_s == spec.cross_check_window_s);
+  spec.cross_check_max_periods = 0.0;
+  CHECK_THROWS_WITH(beamlqr::studies::run_lqr_study(spec), Catch::Contains("periods"));
+}
+
+TEST_CASE("run_lqr_study: every phase's time is recorded", "[studies][lqr_study]") {
+  const LqrStudyResult result = beamlqr::studies::run_lqr_study(
+      small_spec(beamlqr::studies::paper_study_options(LqrScenario::Distributed)));
+  const beamlqr::studies::LqrStudyTimings& seconds = result.seconds;
+  for (const double phase :
+       {seconds.care, seconds.performance, seconds.responses, seconds.cross_check, seconds.bands}) {
+    CHECK(phase > 0.0);
+    CHECK(std::isfinite(phase));
+  }
+  CHECK(seconds.saturated == 0.0);  // not simulated (no limit)
+}
+
 TEST_CASE("run_lqr_study: other supports", "[studies][lqr_study]") {
   BeamStudyOptions setup = beamlqr::studies::paper_study_options(LqrScenario::Point);
   setup.boundary_condition = beamlqr::fem::BoundaryCondition::ClampedFree;

@@ -4,6 +4,8 @@
 #include <complex>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/control/lqr.hpp"
@@ -84,18 +86,30 @@ ControllerPerformance controller_performance(const LqrProblem& problem,
   return performance;
 }
 
+std::vector<ClosedLoopResponse> simulate_linear_responses(
+    const BeamStudy& study, const Eigen::Ref<const Eigen::MatrixXd>& gain,
+    const std::vector<ResponseOptions>& grids) {
+  check_gain(study.problem, gain, "simulate_linear_response");
+  std::vector<Eigen::VectorXd> times;
+  for (const ResponseOptions& grid : grids)
+    times.push_back(output_times(grid, "simulate_linear_response"));
+  const sim::LinearPropagator propagator(study.problem.A - study.problem.B * gain);
+  std::vector<ClosedLoopResponse> responses;
+  for (std::size_t i = 0; i < grids.size(); ++i) {
+    sim::Trajectory trajectory = propagator.propagate(study.problem.x0, times[i]);
+    if (trajectory.info != ComputationInfo::Success) {
+      throw NumericalError("simulate_linear_response: " + trajectory.message);
+    }
+    Eigen::MatrixXd inputs = -gain * trajectory.states;
+    responses.push_back(summarise(study, std::move(trajectory), std::move(inputs), grids[i]));
+  }
+  return responses;
+}
+
 ClosedLoopResponse simulate_linear_response(const BeamStudy& study,
                                             const Eigen::Ref<const Eigen::MatrixXd>& gain,
                                             const ResponseOptions& options) {
-  check_gain(study.problem, gain, "simulate_linear_response");
-  const Eigen::VectorXd times = output_times(options, "simulate_linear_response");
-  const Eigen::MatrixXd closed_loop = study.problem.A - study.problem.B * gain;
-  sim::Trajectory trajectory = sim::propagate_linear(closed_loop, study.problem.x0, times);
-  if (trajectory.info != ComputationInfo::Success) {
-    throw NumericalError("simulate_linear_response: " + trajectory.message);
-  }
-  Eigen::MatrixXd inputs = -gain * trajectory.states;
-  return summarise(study, std::move(trajectory), std::move(inputs), options);
+  return std::move(simulate_linear_responses(study, gain, {options}).front());
 }
 
 ClosedLoopResponse simulate_ode_response(const BeamStudy& study,

@@ -1,6 +1,7 @@
 #include "beamlqr/studies/lqr_study.hpp"
 
 #include <algorithm>
+#include <boost/math/constants/constants.hpp>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -26,10 +27,13 @@ void validate(const LqrStudySpec& spec) {
           "run_lqr_study: the deflection window needs a positive length and >= 2 samples, got " +
               std::to_string(spec.deflection_window_s) + " s and " +
               std::to_string(spec.deflection_window_samples));
-  require(positive(spec.cross_check_window_s) && spec.cross_check_samples >= 2,
-          "run_lqr_study: the cross-check window needs a positive length and >= 2 samples, got " +
-              std::to_string(spec.cross_check_window_s) + " s and " +
-              std::to_string(spec.cross_check_samples));
+  require(positive(spec.cross_check_window_s) && positive(spec.cross_check_max_periods) &&
+              spec.cross_check_samples >= 2,
+          "run_lqr_study: the cross-check window needs a positive length, a positive number of "
+          "periods and >= 2 samples, got " +
+              std::to_string(spec.cross_check_window_s) + " s, " +
+              std::to_string(spec.cross_check_max_periods) + " periods and " +
+              std::to_string(spec.cross_check_samples) + " samples");
   for (const int k : spec.band_half_widths)
     require(k >= 0, "run_lqr_study: band half width must be >= 0, got " + std::to_string(k));
   if (const auto* banded = std::get_if<BandedLqrController>(&spec.controller)) {
@@ -55,9 +59,15 @@ ResponseOptions window_of(const ResponseOptions& response, double window_s, int 
   return window;
 }
 
+// The shorter of the spec's window and its number of periods of the highest mode.
+double cross_check_window_s(const LqrStudySpec& spec, const BeamStudy& study) {
+  const double fastest_period =
+      2.0 * boost::math::constants::pi<double>() / study.modal.frequencies.maxCoeff();
+  return std::min(spec.cross_check_window_s, spec.cross_check_max_periods * fastest_period);
+}
+
 PropagationCrossCheck cross_check(const BeamStudy& study, const Eigen::MatrixXd& gain,
-                                  const ResponseOptions& window) {
-  const ClosedLoopResponse exact = simulate_linear_response(study, gain, window);
+                                  const ClosedLoopResponse& exact, const ResponseOptions& window) {
   const ClosedLoopResponse ode =
       simulate_ode_response(study, gain, window, std::numeric_limits<double>::infinity(),
                             kCrossCheckAbsolute, kCrossCheckRelative);
@@ -100,11 +110,17 @@ LqrStudyResult run_lqr_study(const LqrStudySpec& spec) {
   const BeamStudy& study = result.study;
   const LqrProblem& problem = study.problem;
 
+  // Each phase's wall time goes to result.seconds.
+  auto phase_start = std::chrono::steady_clock::now();
+  const auto lap = [&phase_start](double& seconds) {
+    const auto now = std::chrono::steady_clock::now();
+    seconds = std::chrono::duration<double>(now - phase_start).count();
+    phase_start = now;
+  };
+
   // The optimal controller (paper eqs. 41-42) and its nodal gains (eq. 44).
-  const auto start = std::chrono::steady_clock::now();
   result.lqr = control::lqr(problem.A, problem.B, problem.Q, problem.R, spec.care);
-  result.care_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  lap(result.seconds.care);
   result.J_lqr = problem.x0.dot(result.lqr.P * problem.x0);
   result.lqr_nodal = nodal_gains(result.lqr.gain, study.modal, study.model.mass());
 
@@ -136,21 +152,30 @@ LqrStudyResult run_lqr_study(const LqrStudySpec& spec) {
   result.J = optimal ? result.J_lqr : result.performance.J;
   const Eigen::MatrixXd no_gain = Eigen::MatrixXd::Zero(result.gain.rows(), result.gain.cols());
   result.open_loop = controller_performance(problem, no_gain);
+  lap(result.seconds.performance);
 
-  // Responses: exact closed and open loop, their deflection windows, saturated actuators.
-  result.closed = simulate_linear_response(study, result.gain, spec.response);
-  result.open = simulate_linear_response(study, no_gain, spec.response);
+  // Responses: exact closed and open loop over the horizon and the deflection window (one
+  // factorization per loop, the cross-check window's exact states included), saturation.
   const ResponseOptions deflection =
       window_of(spec.response, spec.deflection_window_s, spec.deflection_window_samples);
-  result.closed_window = simulate_linear_response(study, result.gain, deflection);
-  result.open_window = simulate_linear_response(study, no_gain, deflection);
+  const ResponseOptions check_window =
+      window_of(spec.response, cross_check_window_s(spec, study), spec.cross_check_samples);
+  std::vector<ClosedLoopResponse> closed =
+      simulate_linear_responses(study, result.gain, {spec.response, deflection, check_window});
+  std::vector<ClosedLoopResponse> open =
+      simulate_linear_responses(study, no_gain, {spec.response, deflection});
+  result.closed = std::move(closed[0]);
+  result.closed_window = std::move(closed[1]);
+  result.open = std::move(open[0]);
+  result.open_window = std::move(open[1]);
+  lap(result.seconds.responses);
   if (std::isfinite(spec.saturation_limit)) {
     result.saturated =
         simulate_ode_response(study, result.gain, spec.response, spec.saturation_limit);
+    lap(result.seconds.saturated);
   }
-  result.cross_check =
-      cross_check(study, result.gain,
-                  window_of(spec.response, spec.cross_check_window_s, spec.cross_check_samples));
+  result.cross_check = cross_check(study, result.gain, closed[2], check_window);
+  lap(result.seconds.cross_check);
 
   result.gain_maps = gain_maps(study, result.lqr_nodal);
   if (optimal) {
@@ -159,6 +184,7 @@ LqrStudyResult run_lqr_study(const LqrStudySpec& spec) {
                                       : spec.band_half_widths;
     result.bands = band_tradeoff(study, result.lqr.gain, result.J_lqr, widths);
   }
+  lap(result.seconds.bands);
   return result;
 }
 

@@ -53,6 +53,13 @@ struct ClosedLoopResponse {
     const BeamStudy& study, const Eigen::Ref<const Eigen::MatrixXd>& gain,
     const ResponseOptions& options = {});
 
+/// The exact responses of one loop over several output grids (e.g. a horizon and a short
+/// window): A - B F is balanced and factored once for all of them.
+/// @throws as simulate_linear_response, for any of the grids.
+[[nodiscard]] std::vector<ClosedLoopResponse> simulate_linear_responses(
+    const BeamStudy& study, const Eigen::Ref<const Eigen::MatrixXd>& gain,
+    const std::vector<ResponseOptions>& grids);
+
 /// The same loop integrated by GSL rk8pd with u = -F x (or u = sat(-F x, limit) when
 /// saturation_limit is finite), for the cross-check and the saturated actuators.
 /// @throws std::invalid_argument as simulate_linear_response, or saturation_limit <= 0.

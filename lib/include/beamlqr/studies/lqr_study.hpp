@@ -58,9 +58,11 @@ struct LqrStudySpec {
   /// resolves the fastest excited mode; over the horizon only the envelope is kept).
   double deflection_window_s = 0.05;
   int deflection_window_samples = 1001;
-  /// The GSL rk8pd cross-check of the exact propagation over a short window (the explicit
-  /// stepper is limited by omega_max h).
+  /// The GSL rk8pd cross-check of the exact propagation over a short window: the shorter of
+  /// this length and this many periods of the highest mode (the explicit stepper's steps grow
+  /// like omega_max times the window, its cost like N_e^4 for a fixed length).
   double cross_check_window_s = 0.02;
+  double cross_check_max_periods = 400.0;
   int cross_check_samples = 21;
   /// Band half widths of the trade-off (LQR only); empty: 0, 1, 2, 4, ..., N_e.
   std::vector<int> band_half_widths;
@@ -83,14 +85,24 @@ struct CollocatedOutcome {
   GainScaleSearch scale_search;
 };
 
+/// Wall time of each phase of run_lqr_study, s.
+struct LqrStudyTimings {
+  double care = 0.0;         ///< the Riccati solve with its diagnostics
+  double performance = 0.0;  ///< the controller, its cost and poles, and the open loop's
+  double responses = 0.0;    ///< the exact closed- and open-loop responses and windows
+  double saturated = 0.0;    ///< the saturated simulation (0 when not simulated)
+  double cross_check = 0.0;  ///< the GSL rk8pd cross-check
+  double bands = 0.0;        ///< the gain maps and the band trade-off
+};
+
 /// Every number the study reports.
 struct LqrStudyResult {
   BeamStudy study;
-  control::CareResult lqr;    ///< the optimal controller and its Riccati diagnostics
-  double care_seconds = 0.0;  ///< wall time of the Riccati solve
-  double J_lqr = 0.0;         ///< x0^T P x0
-  NodalGains lqr_nodal;       ///< the LQR gains on the nodal DOFs (eq. 44)
-  Eigen::MatrixXd gain;       ///< modal gain of the controller evaluated
+  control::CareResult lqr;  ///< the optimal controller and its Riccati diagnostics
+  LqrStudyTimings seconds;  ///< where the run's time went
+  double J_lqr = 0.0;       ///< x0^T P x0
+  NodalGains lqr_nodal;     ///< the LQR gains on the nodal DOFs (eq. 44)
+  Eigen::MatrixXd gain;     ///< modal gain of the controller evaluated
   std::optional<CollocatedOutcome> collocated;
   ControllerPerformance performance;  ///< of `gain`
   double J = 0.0;                     ///< J_lqr for the LQR, the Lyapunov cost otherwise
