@@ -17,8 +17,8 @@ endif()
 # FindMPI's C component needs the C language (the project itself is C++ only).
 enable_language(C)
 find_package(MPI COMPONENTS C CXX QUIET)
-find_library(BEAMLQR_SCALAPACK_LIBRARY NAMES scalapack-openmpi scalapack)
-if(MPI_FOUND AND BEAMLQR_SCALAPACK_LIBRARY)
+include(BeamlqrScaLAPACK)
+if(MPI_FOUND AND TARGET BeamlqrScaLAPACK::ScaLAPACK)
   set(BEAMLQR_DISTRIBUTED_ENABLED ON)
   message(STATUS "beamlqr: distributed solver with MPI ${MPI_CXX_VERSION} and "
                  "${BEAMLQR_SCALAPACK_LIBRARY}")

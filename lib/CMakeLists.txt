@@ -93,11 +93,16 @@ if(BEAMLQR_DISTRIBUTED_ENABLED)
     src/distributed/care_distributed.cpp)
   add_library(beamlqr::distributed ALIAS beamlqr_distributed)
   target_compile_features(beamlqr_distributed PUBLIC cxx_std_17)
+  set_target_properties(beamlqr_distributed PROPERTIES EXPORT_NAME distributed
+                                                       POSITION_INDEPENDENT_CODE ON)
   target_include_directories(beamlqr_distributed
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/control)
+  # ScaLAPACK is PRIVATE, but a static library's consumers still link it: the installed
+  # config recreates BeamlqrScaLAPACK::ScaLAPACK (cmake/BeamlqrScaLAPACK.cmake).
   target_link_libraries(beamlqr_distributed PUBLIC beamlqr_control MPI::MPI_CXX
-                        PRIVATE ${BEAMLQR_SCALAPACK_LIBRARY} beamlqr_warnings)
+                        PRIVATE BeamlqrScaLAPACK::ScaLAPACK $<BUILD_INTERFACE:beamlqr_warnings>)
 endif()
 
 # The umbrella target research code links: beamlqr::beamlqr.
@@ -107,11 +112,23 @@ target_link_libraries(beamlqr INTERFACE ${BEAMLQR_MODULE_TARGETS})
 
 install(TARGETS ${BEAMLQR_MODULE_TARGETS} beamlqr EXPORT beamlqrTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The distributed module is not installed (it is built and tested in the tree only).
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        PATTERN distributed EXCLUDE)
 set(BEAMLQR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/beamlqr)
 install(EXPORT beamlqrTargets NAMESPACE beamlqr:: DESTINATION ${BEAMLQR_CMAKE_DIR})
+# The distributed module, when built, as its own export set: the package config loads it
+# (component `distributed`) only if the consumer finds MPI and ScaLAPACK too.
+if(BEAMLQR_DISTRIBUTED_ENABLED)
+  install(TARGETS beamlqr_distributed EXPORT beamlqrDistributedTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT beamlqrDistributedTargets NAMESPACE beamlqr:: DESTINATION ${BEAMLQR_CMAKE_DIR})
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/BeamlqrScaLAPACK.cmake
+          DESTINATION ${BEAMLQR_CMAKE_DIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          PATTERN distributed EXCLUDE)
+endif()
+# Read by beamlqrConfig.cmake.in: whether the distributed component was installed.
+set(BEAMLQR_INSTALLED_DISTRIBUTED ${BEAMLQR_DISTRIBUTED_ENABLED})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/beamlqrConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfig.cmake INSTALL_DESTINATION ${BEAMLQR_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfigVersion.cmake

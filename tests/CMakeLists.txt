@@ -102,9 +102,11 @@ if(NOT BEAMLQR_SANITIZE)
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
       -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
       -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -DCONSUMER_PROGRAM=consumer
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
   # cmake --install writes the build tree's install_manifest.txt: one install at a time.
-  set_tests_properties(consumer_find_package PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install)
+  set_tests_properties(consumer_find_package PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install
+                       TIMEOUT 600)
 endif()
 
 # The report (papers/lqr-decentralization) and the README may only show figures that the
@@ -149,6 +151,25 @@ if(BEAMLQR_DISTRIBUTED_ENABLED)
     set_tests_properties(distributed_tests_np${processes} PROPERTIES TIMEOUT 300
                          ENVIRONMENT "${BEAMLQR_MPI_TEST_ENVIRONMENT}")
   endforeach()
+  # The installed beamlqr::distributed from a consumer project (find_package(beamlqr
+  # COMPONENTS distributed)), its program run under mpirun -np 1 (tests/consumer/distributed).
+  if(NOT BEAMLQR_SANITIZE)
+    string(REPLACE ";" " " launcher
+                   "${MPIEXEC_EXECUTABLE};${MPIEXEC_NUMPROC_FLAG};1;${MPIEXEC_PREFLAGS}")
+    add_test(NAME consumer_find_package_distributed
+      COMMAND ${CMAKE_COMMAND}
+        -DBEAMLQR_BUILD_DIR=${PROJECT_BINARY_DIR}
+        -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer/distributed
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-distributed-work
+        -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+        -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+        -DCONSUMER_PROGRAM=distributed_consumer
+        "-DMPI_LAUNCHER=${launcher}"
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+    set_tests_properties(consumer_find_package_distributed PROPERTIES
+                         RESOURCE_LOCK beamlqr_build_tree_install TIMEOUT 600
+                         ENVIRONMENT "${BEAMLQR_MPI_TEST_ENVIRONMENT}")
+  endif()
   # Without MPI_Init (Catch's own main): the grid refuses to start.
   add_executable(distributed_uninitialised_tests distributed/uninitialised_mpi_test.cpp)
   target_link_libraries(distributed_uninitialised_tests PRIVATE beamlqr_catch_main

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(beamlqr_distributed_consumer LANGUAGES CXX)
+find_package(beamlqr CONFIG REQUIRED COMPONENTS distributed)
+add_executable(distributed_consumer main.cpp)
+target_link_libraries(distributed_consumer PRIVATE beamlqr::distributed)
