@@ -8,9 +8,32 @@ namespace {
 
 // Bounds the exponents so that no scaled entry can overflow or underflow on its own.
 constexpr int kMaxExponent = 200;
-constexpr int kMaxSweeps = 100;
 
 }  // namespace
+
+int balancing_step(const BalancingSums& sums, double a_diagonal, double q_diagonal,
+                   double g_diagonal, int exponent) {
+  // The entries of H~ that involve index i, in F(d) = sum |A~| + the upper triangles of
+  // |Q~| and |G~|: off the diagonal they grow (column i of A, Q) or shrink (row i of A,
+  // column i of G) like d_i; the diagonal of Q~ grows like d_i^2 and that of G~ shrinks
+  // like d_i^-2; the diagonal of A is invariant. Modelling each power exactly makes
+  // every accepted step decrease F, so that the sweeps cannot cycle.
+  const double d = std::ldexp(1.0, exponent), d_inverse = std::ldexp(1.0, -exponent);
+  const double q_scaled = q_diagonal * d * d;
+  const double g_scaled = g_diagonal * d_inverse * d_inverse;
+  const double growing = d * (sums.a_column + sums.q_column) - a_diagonal - q_scaled;
+  const double shrinking = d_inverse * (sums.a_row + sums.g_column) - a_diagonal - g_scaled;
+  const double grow_total = growing + q_scaled, shrink_total = shrinking + g_scaled;
+  if (!(grow_total > 0.0) || !(shrink_total > 0.0)) return 0;
+  const int step = static_cast<int>(std::lround(0.5 * std::log2(shrink_total / grow_total)));
+  const int clamped = std::max(-kMaxExponent - exponent, std::min(kMaxExponent - exponent, step));
+  if (clamped == 0) return 0;
+  const double factor = std::ldexp(1.0, clamped);
+  const double before = grow_total + shrink_total;
+  const double after = growing * factor + q_scaled * factor * factor + shrinking / factor +
+                       g_scaled / (factor * factor);
+  return after < 0.95 * before ? clamped : 0;
+}
 
 Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bt,
                                     const Eigen::MatrixXd& Q) {
@@ -26,33 +49,14 @@ Eigen::VectorXd balance_hamiltonian(const Eigen::MatrixXd& A, const Eigen::Matri
   const Eigen::MatrixXd q = Q.cwiseAbs();
   Eigen::VectorXi exponent = Eigen::VectorXi::Zero(n);
   Eigen::VectorXd d = Eigen::VectorXd::Ones(n), d_inverse = Eigen::VectorXd::Ones(n);
-  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+  for (int sweep = 0; sweep < kBalancingMaxSweeps; ++sweep) {
     bool changed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
-      // The entries of H~ that involve index i, in F(d) = sum |A~| + the upper triangles of
-      // |Q~| and |G~|: off the diagonal they grow (column i of A, Q) or shrink (row i of A,
-      // column i of G) like d_i; the diagonal of Q~ grows like d_i^2 and that of G~ shrinks
-      // like d_i^-2; the diagonal of A is invariant. Modelling each power exactly makes
-      // every accepted step decrease F, so that the sweeps cannot cycle.
-      const double q_diagonal = q(i, i) * d(i) * d(i);
-      const double g_diagonal = g(i, i) * d_inverse(i) * d_inverse(i);
-      const double growing =
-          d(i) * (a.col(i).dot(d_inverse) + q.col(i).dot(d)) - a(i, i) - q_diagonal;
-      const double shrinking =
-          d_inverse(i) * (a_transpose.col(i).dot(d) + g.col(i).dot(d_inverse)) - a(i, i) -
-          g_diagonal;
-      const double grow_total = growing + q_diagonal, shrink_total = shrinking + g_diagonal;
-      if (!(grow_total > 0.0) || !(shrink_total > 0.0)) continue;
-      const int step = static_cast<int>(std::lround(0.5 * std::log2(shrink_total / grow_total)));
-      const int clamped =
-          std::max(-kMaxExponent - exponent(i), std::min(kMaxExponent - exponent(i), step));
-      if (clamped == 0) continue;
-      const double factor = std::ldexp(1.0, clamped);
-      const double before = grow_total + shrink_total;
-      const double after = growing * factor + q_diagonal * factor * factor + shrinking / factor +
-                           g_diagonal / (factor * factor);
-      if (!(after < 0.95 * before)) continue;
-      exponent(i) += clamped;
+      const BalancingSums sums{a.col(i).dot(d_inverse), q.col(i).dot(d), a_transpose.col(i).dot(d),
+                               g.col(i).dot(d_inverse)};
+      const int step = balancing_step(sums, a(i, i), q(i, i), g(i, i), exponent(i));
+      if (step == 0) continue;
+      exponent(i) += step;
       d(i) = std::ldexp(1.0, exponent(i));
       d_inverse(i) = std::ldexp(1.0, -exponent(i));
       changed = true;
