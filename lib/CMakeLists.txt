@@ -90,6 +90,7 @@ if(BEAMLQR_DISTRIBUTED_ENABLED)
   add_library(beamlqr_distributed STATIC
     src/distributed/process_grid.cpp src/distributed/distributed_matrix.cpp
     src/distributed/dense_operations.cpp src/distributed/sign_function.cpp
+    src/distributed/distributed_balancing.cpp
     src/distributed/care_distributed.cpp)
   add_library(beamlqr::distributed ALIAS beamlqr_distributed)
   target_compile_features(beamlqr_distributed PUBLIC cxx_std_17)

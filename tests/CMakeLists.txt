@@ -131,11 +131,14 @@ endif()
 if(BEAMLQR_DISTRIBUTED_ENABLED)
   add_executable(distributed_tests distributed/mpi_catch_main.cpp
                                    distributed/care_distributed_test.cpp
-                                   distributed/sign_function_test.cpp)
+                                   distributed/sign_function_test.cpp
+                                   distributed/distributed_balancing_test.cpp)
   target_link_libraries(distributed_tests PRIVATE beamlqr::distributed beamlqr::studies
                         Catch2::Catch2 beamlqr_warnings)
-  # The sign iteration's test reaches the module's private header.
-  target_include_directories(distributed_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/distributed)
+  # The sign iteration's and the balancing's tests reach the module's private headers, and
+  # the balancing's test control's (balance_hamiltonian, the reference).
+  target_include_directories(distributed_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/distributed
+                                                       ${PROJECT_SOURCE_DIR}/lib/src/control)
   if(TARGET beamlqr_carex)
     target_link_libraries(distributed_tests PRIVATE beamlqr_carex)
     target_compile_definitions(distributed_tests PRIVATE BEAMLQR_HAVE_CAREX)

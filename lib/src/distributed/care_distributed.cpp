@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "dense_operations.hpp"
+#include "distributed_balancing.hpp"
 #include "hamiltonian_balancing.hpp"  // lib/src/control: the balancing of solve_care
 #include "input_checks.hpp"           // lib/src/control: its input checks
 #include "sign_function.hpp"
@@ -327,14 +328,13 @@ DistributedCareResult solve_care_distributed(const DistributedMatrix& A, const D
                  "solve_care_distributed: A, G or Q has non-finite entries");
   require_symmetric(G, "G");
   require_symmetric(Q, "Q");
-  // The block scaling of control::solve_care's balancing: d = 2^k, P = 4^-k P~.
-  const int exponent = options.balance ? control::detail::block_scaling_exponent(
-                                             norm(G, whole(G), 'F'), norm(Q, whole(Q), 'F'))
-                                       : 0;
-  const Eigen::VectorXd d = Eigen::VectorXd::Constant(n, std::ldexp(1.0, exponent));
   DistributedMatrix Q_symmetric = copy_of(Q);
   DistributedMatrix work(grid, n, n);
   detail::symmetrize(Q_symmetric, work);
+  // control::solve_care's balancing from distributed row and column sums, as the dense
+  // overload computes it on the root from (Q + Q^T) / 2.
+  const Eigen::VectorXd d =
+      options.balance ? detail::balance_hamiltonian(A, G, Q_symmetric) : Eigen::VectorXd::Ones(n);
   return solve_balanced(A, G, Q_symmetric, d, options);
 }
 

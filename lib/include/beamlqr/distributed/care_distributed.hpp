@@ -18,9 +18,9 @@ namespace beamlqr::distributed {
 
 /// Options of solve_care_distributed (the same meaning as in control::CareOptions).
 struct DistributedCareOptions {
-  /// Dense input: the symplectic diagonal balancing of control::solve_care, computed on the
-  /// root and broadcast. Distributed input: its block scaling P = 2^2k P' only (the diagonal
-  /// balancing is a sequential sweep and is not done distributed).
+  /// The symplectic diagonal balancing of control::solve_care (powers of two, exact). Dense
+  /// input: computed on the root and broadcast. Distributed input: the same iteration on
+  /// row and column sums reduced over the grid (the matrices are never gathered).
   bool balance = true;
   int max_iterations = 100;  ///< sign steps before info = NoConvergence
   /// Newton-Kleinman steps at most. When >= 1 the first is always taken, whatever the
