@@ -156,6 +156,39 @@ TEST_CASE("solve_care_distributed: the beam's distributed-actuator CARE as solve
   }
 }
 
+TEST_CASE("solve_care_distributed: the condition estimate is solve_care's", "[distributed]") {
+  for (const int elements : {10, 25}) {
+    const beamlqr::studies::LqrProblem problem = beam_problem(elements);
+    const beamlqr::control::CareResult reference =
+        reference_solution(problem.A, problem.B, problem.Q, problem.R);
+    for (const auto& [rows, cols] : grid_shapes()) {
+      INFO(elements << " elements, grid " << rows << " x " << cols);
+      const ProcessGrid grid(MPI_COMM_WORLD, rows, cols, 16);
+      DistributedCareOptions options;
+      const DistributedCareResult plain =
+          solve_care_distributed(grid, problem.A, problem.B, problem.Q, problem.R, options);
+      CHECK(std::isnan(plain.condition_estimate));
+      options.estimate_condition = true;
+      const DistributedCareResult result =
+          solve_care_distributed(grid, problem.A, problem.B, problem.Q, problem.R, options);
+      INFO(result.report() << "; solve_care: " << reference.report());
+      // The same power-method estimate of ||Omega^-1|| from the same start; each comes within
+      // 15% below the converged value on the beam models (lyapunov_norm_estimate.hpp), so
+      // the two agree within that factor whichever solver's rounding they carry.
+      const double ratio = result.condition_estimate / reference.condition_estimate;
+      CHECK(ratio >= 0.85);
+      CHECK(ratio <= 1.0 / 0.85);
+      const double forward = result.forward_error_estimate / reference.forward_error_estimate;
+      // The forward error estimates also share the residuals' rounding term, which
+      // dominates at round-off: within the same factor, times the residuals' ratio (<= 4).
+      CHECK(forward >= 0.85 / 4.0);
+      CHECK(forward <= 4.0 / 0.85);
+      CHECK(result.estimate_seconds > 0.0);
+      CHECK(result.relative_residual == plain.relative_residual);
+    }
+  }
+}
+
 TEST_CASE("solve_care_distributed: the full grid and a 1-process grid agree to round-off",
           "[distributed]") {
   const beamlqr::studies::LqrProblem problem = beam_problem(20);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -54,6 +55,7 @@ struct BalancedEquation {
 struct Residual {
   DistributedMatrix matrix;
   double relative = 0.0, relative_balanced = 0.0;
+  double scale_balanced = 0.0;  // ||Q~||_F + 2 ||A~^T P||_F + ||P G~ P||_F
   [[nodiscard]] double merit() const { return std::max(relative, relative_balanced); }
 };
 
@@ -70,6 +72,7 @@ Residual riccati_residual(const BalancedEquation& eq, const DistributedMatrix& P
   add(-1.0, PGP, whole(PGP), false, 1.0, residual.matrix, whole(residual.matrix));
   const double scale_balanced =
       norm(eq.Q, whole(eq.Q), 'F') + 2.0 * norm(AtP, whole(AtP), 'F') + norm(PGP, whole(PGP), 'F');
+  residual.scale_balanced = scale_balanced;
   residual.relative_balanced =
       norm(residual.matrix, whole(residual.matrix), 'F') / norm_or_one(scale_balanced);
   // The caller's norms through GP as the work matrix.
@@ -113,6 +116,53 @@ NewtonStep newton_step(const BalancedEquation& eq, const DistributedMatrix& P,
   add(1.0, P, whole(P), false, 1.0, step.candidate, whole(step.candidate));
   detail::symmetrize(step.candidate, closed_loop);
   return step;
+}
+
+// ||Omega^-1||_F for Omega(X) = F^T X + X F, F = A~ - G~ P, by the power method of
+// control::lyapunov_operator_inverse_norm_estimate (same start, two iterations: Omega^-1,
+// Omega^-*, Omega^-1), each solve a Lyapunov sign iteration (Roberts 1971) on a copy of F
+// or F^T. Infinite if an iteration fails (the operator is singular to working precision).
+double lyapunov_inverse_norm_estimate(const BalancedEquation& eq, const DistributedMatrix& P,
+                                      int max_iterations) {
+  const ProcessGrid& grid = P.grid();
+  const int n = P.rows();
+  DistributedMatrix closed_loop = copy_of(eq.A);
+  multiply(-1.0, eq.G, false, P, false, 1.0, closed_loop);
+  // Solves op(F)^T Y + Y op(F) = X in place (op(F) = F^T: the adjoint operator).
+  const auto solve = [&](DistributedMatrix& X, bool adjoint) {
+    DistributedMatrix F(grid, n, n);
+    add(1.0, closed_loop, whole(closed_loop), adjoint, 0.0, F, whole(F));
+    return detail::lyapunov_sign_function(F, X, max_iterations).info == ComputationInfo::Success;
+  };
+  DistributedMatrix X(grid, n, n);
+  X.local().setOnes();
+  detail::add_to_diagonal(X, whole(X), 1.0);
+  X.local() /= norm(X, whole(X), 'F');
+  if (!solve(X, false)) return std::numeric_limits<double>::infinity();
+  double estimate = norm(X, whole(X), 'F');
+  X.local() /= estimate;
+  if (!solve(X, true)) return std::numeric_limits<double>::infinity();
+  X.local() /= norm(X, whole(X), 'F');
+  if (!solve(X, false)) return std::numeric_limits<double>::infinity();
+  return std::max(estimate, norm(X, whole(X), 'F'));
+}
+
+// condition_estimate and forward_error_estimate as solve_care defines them, in the balanced
+// coordinates: kappa = ||Omega^-1|| (||Q~|| + 2 ||A~|| ||P|| + ||G~|| ||P||^2) / ||P|| and
+// ||Omega^-1|| (||Res|| + (n + 4) eps scale) / ||P||.
+void estimate_errors(const BalancedEquation& eq, const DistributedMatrix& P,
+                     const Residual& residual, int max_iterations, DistributedCareResult& result) {
+  const double sep_inverse = lyapunov_inverse_norm_estimate(eq, P, max_iterations);
+  const double p_norm = norm_or_one(norm(P, whole(P), 'F'));
+  const double a_norm = norm(eq.A, whole(eq.A), 'F');
+  result.condition_estimate = sep_inverse *
+                              (norm(eq.Q, whole(eq.Q), 'F') + 2.0 * a_norm * p_norm +
+                               norm(eq.G, whole(eq.G), 'F') * p_norm * p_norm) /
+                              p_norm;
+  const double rounding =
+      (P.rows() + 4) * std::numeric_limits<double>::epsilon() * residual.scale_balanced;
+  result.forward_error_estimate =
+      sep_inverse * (norm(residual.matrix, whole(residual.matrix), 'F') + rounding) / p_norm;
 }
 
 void check_options(const DistributedCareOptions& options) {
@@ -206,6 +256,11 @@ DistributedCareResult solve_balanced(const DistributedMatrix& A, const Distribut
   }
   result.refinement_seconds = MPI_Wtime() - refinement_start;
   result.relative_residual = residual.relative;
+  if (options.estimate_condition && result.info == ComputationInfo::Success) {
+    const double estimate_start = MPI_Wtime();
+    estimate_errors(eq, P, residual, options.max_iterations, result);
+    result.estimate_seconds = MPI_Wtime() - estimate_start;
+  }
   scale(P, inverse, inverse);
   result.P_distributed = std::move(P);
   return result;
@@ -271,6 +326,10 @@ std::string DistributedCareResult::report() const {
   line << "distributed CARE sign-function: " << to_string(info) << ", relative residual "
        << relative_residual << ", " << iterations << " iterations, " << refinement_steps
        << " Newton steps (" << lyapunov_iterations << " Lyapunov sign steps)";
+  if (!std::isnan(condition_estimate)) {
+    line << ", condition ~ " << condition_estimate << ", forward error ~ "
+         << forward_error_estimate;
+  }
   if (!info_detail.empty()) line << ": " << info_detail;
   return line.str();
 }

@@ -29,10 +29,13 @@ struct DistributedCareOptions {
   /// Refine while the relative residual (caller's or balanced coordinates) exceeds this;
   /// the acceptance rule of control::solve_care.
   double refinement_target = 4.0 * std::numeric_limits<double>::epsilon();
+  /// Estimate the condition and the forward error as control::solve_care does: three more
+  /// Lyapunov sign iterations (each about a Newton step's), so off unless asked for.
+  bool estimate_condition = false;
 };
 
 /// Solution and diagnostics, the same on every process (P and gain: root only). Starts as a
-/// failure. No condition estimate is computed.
+/// failure.
 struct DistributedCareResult {
   Eigen::MatrixXd P;     ///< the dense overload: the solution on the root, empty elsewhere
   Eigen::MatrixXd gain;  ///< the dense overload: F = R^-1 B^T P on the root, empty elsewhere
@@ -50,6 +53,13 @@ struct DistributedCareResult {
   int lyapunov_iterations = 0;      ///< sign steps of the Newton steps' Lyapunov equations
   double sign_seconds = 0.0;        ///< wall time of the Hamiltonian's sign iteration
   double refinement_seconds = 0.0;  ///< wall time of the Newton steps and their residuals
+  /// With options.estimate_condition and Success: control::CareResult's estimates, through
+  /// ||Omega^-1||_F of the closed loop at the returned P (the power method of
+  /// control::lyapunov_operator_inverse_norm_estimate on Lyapunov sign solves); NaN
+  /// otherwise, +inf if the Lyapunov operator is singular to working precision.
+  double condition_estimate = std::numeric_limits<double>::quiet_NaN();
+  double forward_error_estimate = std::numeric_limits<double>::quiet_NaN();
+  double estimate_seconds = 0.0;  ///< wall time of the estimates
   /// Success; NoConvergence: the sign iteration hit max_iterations (P is from the last
   /// iterate, unrefined); NumericalIssue: the closed loop's sign, from the Newton step's
   /// Lyapunov iteration, is not -I (P not proved stabilizing) or that iteration did not
