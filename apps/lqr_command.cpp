@@ -38,7 +38,7 @@ namespace {
 // The study's time relative to the distributed scenario's (time_estimate.hpp): point forces
 // add the gain profiles between nodes, the collocated controller its gain-scale sweep.
 constexpr double kPointScenarioTime = 1.4;
-constexpr double kCollocatedScenarioTime = 1.7;
+constexpr double kCollocatedScenarioTime = 2.2;
 // Inputs written one column each to control.csv (the distributed case has ~100).
 constexpr Eigen::Index kMaxInputColumns = 10;
 

@@ -7,11 +7,13 @@ namespace {
 
 // Rates fitted on the reference machine, one core, rounded up: seconds per unit of work.
 constexpr double kLqrStudyPerStateCubed = 5.0e-8;
-constexpr double kCrossCheckPerPeriodStateSquared = 7.0e-9;
+// rk8pd's products stream the dense closed loop from memory: the rate of ~4000 states (a
+// loop that fits the cache runs several times faster).
+constexpr double kCrossCheckPerPeriodStateSquared = 2.2e-8;
 constexpr double kResponsePerSampleStateSquared = 3.0e-9;
 constexpr double kLocalityPerStateCubedPerSolve = 1.5e-8;
-constexpr double kSaturatedPerElementCubedPerSecond = 8.0e-6;
-constexpr double kSaturatedPerElementFourthPerSecond = 4.2e-7;
+constexpr double kSaturatedPerElementCubedPerSecond = 1.1e-5;
+constexpr double kSaturatedPerElementFourthPerSecond = 5.9e-7;
 constexpr double kStructuralLqrPerDofCubed = 1.2e-8;
 constexpr double kModalSolvePerDofCubed = 1.2e-9;
 constexpr double kModalEvaluationPerTerm = 3.0e-8;
