@@ -15,6 +15,7 @@ set_property(CACHE BEAMLQR_BUILD_DISTRIBUTED PROPERTY STRINGS AUTO ON OFF)
 option(BEAMLQR_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(BeamlqrCompilerCache)
 include(BeamlqrDependencies)
 include(BeamlqrWarnings)
 include(BeamlqrDistributed)
