@@ -23,7 +23,7 @@ function(beamlqr_add_module name)
 endfunction()
 
 beamlqr_add_module(core
-  SOURCES src/core/error.cpp
+  SOURCES src/core/error.cpp src/core/damping_model.cpp
   PUBLIC_LIBS Eigen3::Eigen LAPACK::LAPACK)
 # Eigen's dense products, triangular solves and the blocked parts of its LU hand their work
 # to BLAS (OpenBLAS on Debian): 7x faster at the Hamiltonian orders of the beam than Eigen's
@@ -40,7 +40,9 @@ beamlqr_add_module(analytic
           src/analytic/beam_spectra.cpp
           src/analytic/modal_riccati_gains.cpp src/analytic/green_function.cpp
           src/analytic/feedback_kernel.cpp src/analytic/feedback_kernel_limit.cpp
-          src/analytic/infinite_beam_kernel.cpp
+          src/analytic/infinite_beam_kernel.cpp src/analytic/damped_mode_lqr.cpp
+          src/analytic/decoupled_modes.cpp src/analytic/locality_law.cpp
+          src/analytic/decoupled_response.cpp
   DEPENDS core
   PRIVATE_LIBS Boost::headers GSL::gsl)
 
@@ -75,6 +77,7 @@ beamlqr_add_module(studies
           src/studies/kernel_study.cpp src/studies/fem_validation_study.cpp
           src/studies/gauss_legendre.cpp src/studies/kernel_study_support.cpp
           src/studies/kernel_convergence_study.cpp src/studies/kernel_width_study.cpp
+          src/studies/locality_law_study.cpp src/studies/decay_rate_calibration.cpp
   DEPENDS core analytic fem control sim analysis
   PRIVATE_LIBS Boost::headers)
 

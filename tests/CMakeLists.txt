@@ -21,7 +21,9 @@ beamlqr_add_test_executable(analytic_tests
           analytic/beam_spectra_test.cpp
           analytic/modal_riccati_gains_test.cpp analytic/green_function_test.cpp
           analytic/feedback_kernel_test.cpp analytic/feedback_kernel_limit_test.cpp
-          analytic/infinite_beam_kernel_test.cpp
+          analytic/infinite_beam_kernel_test.cpp analytic/damping_model_test.cpp
+          analytic/damped_mode_lqr_test.cpp analytic/locality_law_test.cpp
+          analytic/decoupled_response_test.cpp
   LIBS beamlqr::analytic beamlqr::analysis Boost::headers)
 
 # The fem tests compose fem with analytic (the cross-validation) and control (the consistent
@@ -63,7 +65,8 @@ endif()
 beamlqr_add_test_executable(studies_tests
   SOURCES studies/nodal_gains_test.cpp studies/collocated_controller_test.cpp
           studies/closed_loop_study_test.cpp studies/lqr_study_test.cpp
-          studies/locality_study_test.cpp studies/kernel_study_test.cpp
+          studies/locality_study_test.cpp studies/locality_law_study_test.cpp
+          studies/kernel_study_test.cpp
           studies/fem_validation_study_test.cpp studies/kernel_convergence_study_test.cpp
   LIBS beamlqr::studies beamlqr::analytic Boost::headers)
 
