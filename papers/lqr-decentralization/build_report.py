@@ -62,7 +62,7 @@ def kernel_table(study="kernel", x0=0.5):
                      fmt(k["peak_position"], 3), fmt(k["position_green_distance"], 2)])
     return table(["N_tr", "peak, paper", "peak K_v", "paper vs K_v", "FWHM", "FWHM·N_tr",
                   "mass within 0.05", "1st side lobe / peak", "far tail / peak",
-                  "max K_reg", "peak K_p", "max ∣K_p − G/2∣"], body)
+                  "max K_reg", "K_p(x₀, x₀)", "max ∣K_p − G/2∣"], body)
 
 
 def kernel_table_x0(x0_text):
@@ -77,7 +77,7 @@ def kernel_energy_table():
         body.append([str(k["ntr"]), fmt(k["peak_paper"], 6), fmt(k["peak_velocity"], 6),
                      fmt(k["peak_velocity"] / k["peak_paper"], 5), fmt(k["peak_position"], 5),
                      fmt(m["velocity"]["delta_weight"], 5), fmt(m["position"]["delta_weight"], 5)])
-    return table(["N_tr", "peak, paper", "peak K_v", "K_v / paper", "peak K_p",
+    return table(["N_tr", "peak, paper", "peak K_v", "K_v / paper", "K_p(x₀, x₀)",
                   "δ weight of K_v", "δ weight of K_p"], body)
 
 
