@@ -78,6 +78,7 @@ beamlqr_add_module(studies
           src/studies/gauss_legendre.cpp src/studies/kernel_study_support.cpp
           src/studies/kernel_convergence_study.cpp src/studies/kernel_width_study.cpp
           src/studies/locality_law_study.cpp src/studies/decay_rate_calibration.cpp
+          src/studies/locality_law_coupled.cpp
   DEPENDS core analytic fem control sim analysis
   PRIVATE_LIBS Boost::headers)
 

@@ -7,14 +7,18 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "beamlqr/control/lyapunov.hpp"
 #include "beamlqr/control/structural_lqr.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/modal_model.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "beamlqr/studies/decay_rate_calibration.hpp"
+#include "beamlqr/studies/locality_law_coupled.hpp"
 
 namespace {
 using namespace beamlqr;
@@ -165,4 +169,48 @@ TEST_CASE("the sweep refuses bad specs, naming the problem", "[locality_law_stud
   spec.beam.damping_ratio = 0.0;
   spec.thresholds = {0.0};
   CHECK_THROWS_WITH(spec.validate(), Catch::Contains("threshold"));
+}
+
+TEST_CASE("a study's damping model sets each mode's damping", "[locality_law_study]") {
+  studies::BeamStudyOptions ratio;
+  ratio.parameters.elements = 8;
+  studies::BeamStudyOptions model = ratio;
+  model.parameters.damping_ratio = 0.0;
+  model.damping = DampingModel::modal(ratio.parameters.damping_ratio);
+  // The constant modal ratio as a model is the parameters' ratio, bit for bit.
+  CHECK(studies::make_beam_study(model).problem.A == studies::make_beam_study(ratio).problem.A);
+
+  model.damping = DampingModel::rayleigh(0.3, 2e-6);
+  const studies::BeamStudy study = studies::make_beam_study(model);
+  const Eigen::Index m = study.modal.frequencies.size();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double omega = study.modal.frequencies(i);
+    // A = [[0, Omega], [-Omega, -Gamma]] or [[0, I], [-Omega^2, -Gamma]]: the damping block
+    // is -gamma_i = -(alpha + beta omega_i^2) either way, to the rounding of zeta_i.
+    CHECK(-study.problem.A(m + i, m + i) ==
+          Approx(0.3 + 2e-6 * omega * omega).epsilon(8 * std::numeric_limits<double>::epsilon()));
+  }
+  model.parameters.damping_ratio = 5e-5;
+  CHECK_THROWS_WITH(studies::make_beam_study(model), Catch::Contains("damping given both"));
+}
+
+TEST_CASE("the coupled checks agree with the decoupled law", "[locality_law_study]") {
+  studies::CoupledLawSpec spec;
+  spec.locality_numbers = {2.0, 12.0};
+  spec.costs = {fem::FieldCost::L2};
+  const std::vector<studies::CoupledLawPoint> points = studies::run_coupled_law(spec);
+  REQUIRE(points.size() == 2 * 2);
+  for (const studies::CoupledLawPoint& p : points) {
+    CAPTURE(to_string(p.damping), p.locality_number);
+    // The coupled CARE against the closed forms on the same mesh: its residual is ~1e-15,
+    // and its condition on these meshes keeps P to ~1e-9 (the CARE's forward error estimate).
+    CHECK(p.J_lqr == Approx(p.J_decoupled).epsilon(1e-7));
+    CHECK(p.node_local_cost_ratio >= 1.0 - 1e-9);
+    for (const studies::CoupledBand& band : p.bands) {
+      CHECK(band.half_width_m == Approx(band.half_width_nodes * 1.0 / p.elements));
+      if (band.stabilizing) CHECK(band.cost_ratio >= 1.0 - 1e-9);
+    }
+  }
+  spec.band_widths = {-1.0};
+  CHECK_THROWS_WITH(studies::run_coupled_law(spec), Catch::Contains("band width"));
 }

@@ -50,6 +50,7 @@
 #include "beamlqr/studies/fem_validation_study.hpp"
 #include "beamlqr/studies/gain_maps.hpp"
 #include "beamlqr/studies/kernel_study.hpp"
+#include "beamlqr/studies/locality_law_coupled.hpp"
 #include "beamlqr/studies/locality_law_study.hpp"
 #include "beamlqr/studies/locality_study.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"

@@ -82,6 +82,16 @@ BeamStudy make_beam_study(const BeamStudyOptions& options) {
   fem::ModalOptions modal_options;
   modal_options.normalization = normalization_of(options.cost);
   fem::ModalModel modal = fem::compute_modal_model(model, modal_options);
+  if (options.damping) {
+    require(options.parameters.damping_ratio == 0.0,
+            "make_beam_study: damping given both as the damping model " +
+                to_string(*options.damping) + " and as parameters.damping_ratio = " +
+                std::to_string(options.parameters.damping_ratio) + " (set the ratio to 0)");
+    options.damping->validate();
+    for (Eigen::Index i = 0; i < modal.frequencies.size(); ++i)
+      modal.damping_ratios(i) =
+          options.damping->modal_coefficient(modal.frequencies(i)) / (2.0 * modal.frequencies(i));
+  }
   std::vector<double> positions = actuator_positions_m(model, options.layout);
   Eigen::MatrixXd nodal_input = nodal_input_matrix(model, options.layout);
   fem::ModalStateSpace state_space = fem::modal_state_space(modal, nodal_input);

@@ -6,8 +6,10 @@
 /// the analyses.
 
 #include <Eigen/Dense>
+#include <optional>
 #include <vector>
 
+#include "beamlqr/core/damping_model.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/beam_parameters.hpp"
 #include "beamlqr/fem/boundary_condition.hpp"
@@ -25,6 +27,11 @@ struct BeamStudyOptions {
   fem::BoundaryCondition boundary_condition = fem::BoundaryCondition::ClampedClamped;
   ActuatorLayout layout = NodalLoads{};
   StudyCost cost = ModalWeightCost{};
+  /// A damping model (core/damping_model.hpp) in place of the parameters' constant modal
+  /// ratio, which must then be 0: mode i gets zeta_i = gamma(omega_i) / (2 omega_i). Every
+  /// model is diagonal in the undamped modes (Rayleigh alpha M + beta K: Phi^T C Phi =
+  /// alpha I + beta Omega^2).
+  std::optional<DampingModel> damping;
 };
 
 /// The paper's set-up of `scenario`: nodal loads or point forces at L/3, L/2, 2L/3 with the
@@ -47,7 +54,8 @@ struct BeamStudy {
 /// min(15, m) modal displacements 1e-5 (paper Section 3.4). ModalWeightCost: Q = diag(I, w I),
 /// R = r I. FieldCostSpec: Q = blockdiag(Phi^T Q_q Phi, Phi^T Q_v Phi) of
 /// fem::consistent_cost, and R = c M on a control field or c M^-1 on nodal loads.
-/// @throws std::invalid_argument if the parameters are invalid, a weight is not finite and
+/// @throws std::invalid_argument if the parameters are invalid, a damping model is given beside
+///   a nonzero parameters.damping_ratio or is invalid, a weight is not finite and
 ///   positive, an actuator position is not strictly inside the beam, or a field cost is asked
 ///   of point forces (int u^2 dx does not exist for them), naming the value.
 [[nodiscard]] BeamStudy make_beam_study(const BeamStudyOptions& options);
