@@ -7,7 +7,9 @@ Reads DATA_DIR/summary.json, DATA_DIR/metrics.csv and the DATA_DIR/profiles_x0_*
 written by `beamlqr kernel --out DATA_DIR`, and writes PNG + SVG (prefix `kernel`, or
 `kernel_energy` for a study run with --cost energy):
   kernel_figure2          the paper's kernel K(x0, xi) (eq. 30), one panel per x0, one
-                          curve per N_tr (the reproduction of Figure 2);
+                          curve per N_tr (the reproduction of Figure 2); state cost only:
+                          eq. 30 has the paper's modal weights whatever --cost says, so an
+                          energy-cost study would redraw the same figure;
   kernel_velocity_position  top: the exact velocity kernel K_v; bottom: the regular part of
                           the exact position kernel (K_p itself for the state cost) with its
                           limit c G (G/2 for the state cost) overlaid;
@@ -41,8 +43,13 @@ def green_coefficient(metrics, kernel):
 
 
 def coefficient_label(c):
-    named = {0.5: "G/2", -0.125: "−G/8"}
-    return named.get(c, f"{c:.4g} G")
+    """c G with c named when it is one of the limits of the report (c = 1): 1/2 (state cost),
+    -1/8 and -1/(8 sqrt 2) (energy cost)."""
+    named = ((0.5, "G/2"), (-0.125, "−G/8"), (-0.125 / math.sqrt(2.0), "−G/(8√2)"))
+    for value, name in named:
+        if math.isclose(c, value, rel_tol=1e-12):
+            return name
+    return f"{c:.4g} G".replace("-", "−")
 
 
 def colours(count):
@@ -115,7 +122,9 @@ def main():
     palette = colours(len(ntrs))
     width = 4.2 * len(x0s)
 
-    save_figure2(x0s, profiles, ntrs, figures, prefix)
+    # The paper's kernel (eq. 30) does not depend on the cost: drawn once, with the state cost.
+    if cost == "state":
+        save_figure2(x0s, profiles, ntrs, figures, prefix)
 
     # Exact velocity kernel versus exact position kernel (regular part) with its limit c G.
     c_position = green_coefficient(metrics, "position")

@@ -11,7 +11,8 @@ to FIGURES_DIR:
   lqr_<run>_response      (Figures 3, 5, 7) the band of nodal deflections over the horizon
                           (open and closed loop), every node in the first 50 ms (resolved),
                           the total mechanical energy (log scale) and max |u|;
-  lqr_<run>_gains         (Figure 4, all eight blocks) heat maps of f_1z ... tau_2theta;
+  lqr_<run>_gains         (Figure 4, all eight blocks) heat maps of log10 |f_1z| ...
+                          |tau_2theta|, each floored at 1e-8 of its block's largest gain;
   lqr_point_profiles      (Figure 6) f_1z and f_2z along the beam for each point actuator;
   lqr_collocated_scale    J / J_LQR of the collocated controller against its gain scale;
   lqr_band_tradeoff       J / J_LQR of the LQR gains truncated to bandwidth k, and the
@@ -26,6 +27,8 @@ from matplotlib.ticker import NullLocator
 import numpy as np
 
 from plot_common import read_columns, read_rows, read_summary, save
+
+GAIN_FLOOR = 1e-8  # gain maps: log10 |F| from 1e-8 of each block's largest |F| up
 
 
 def deflection_matrix(path):
@@ -138,27 +141,37 @@ def plot_distributed_gains(data, run, figures):
              {"f_1z": "N/m", "f_2z": "N s/m", "f_1theta": "N/rad", "f_2theta": "N s/rad",
               "tau_1z": "N m/m", "tau_2z": "N m s/m", "tau_1theta": "N m/rad",
               "tau_2theta": "N m s/rad"})
-    fig, axes = plt.subplots(2, 4, figsize=(15, 7.5), constrained_layout=True)
+    # log10 |F| over 8 decades below each block's largest gain: on a linear scale a gain
+    # that is small at every distance but spread over the beam looks like 0, and a
+    # non-local block looks diagonally dominant.
+    fig, axes = plt.subplots(2, 4, figsize=(16, 8), constrained_layout=True)
     for ax, name in zip(axes.flat, names):
         block = np.zeros((n, n))
         for r in rows:
             block[index[int(float(r["actuator_node"]))], index[int(float(r["sensor_node"]))]] = \
                 float(r[name])
-        bound = np.abs(block).max()
-        image = ax.imshow(block, cmap="RdBu_r", vmin=-bound, vmax=bound, origin="upper",
+        largest = np.abs(block).max()
+        top = np.log10(largest) if largest > 0 else 0.0  # an all-zero block: all at the floor
+        floor = top + math.log10(GAIN_FLOOR)
+        with np.errstate(divide="ignore"):
+            magnitude = np.maximum(np.log10(np.abs(block)), floor)
+        image = ax.imshow(magnitude, cmap="viridis", vmin=floor, vmax=top, origin="upper",
                           extent=(nodes[0] - 0.5, nodes[-1] + 0.5, nodes[-1] + 0.5,
                                   nodes[0] - 0.5))
         label = name.replace("theta", r"\theta").replace("tau", r"\tau")
-        ax.set_title(rf"${label.split('_')[0]}_{{{label.split('_')[1]}}}$")
+        symbol = rf"{label.split('_')[0]}_{{{label.split('_')[1]}}}"
+        ax.set_title(rf"${symbol}$")
         ax.set_xlabel("sensor node j")
         ax.set_ylabel("actuator node i")
-        fig.colorbar(image, ax=ax, shrink=0.8, label=units[name])
+        fig.colorbar(image, ax=ax, shrink=0.8,
+                     label=rf"$\log_{{10}}|{symbol}|$ ({units[name]})" "\n"
+                           rf"floor: $10^{{{math.log10(GAIN_FLOOR):.0f}}}$ × the block's max")
     cost = summary.get("cost", {}).get("name", "paper")
     what = ("control-field LQR gains" if field else "distributed LQR nodal gains (eq. 44)")
     weights = (f"{summary['normalization']} modes" if cost == "paper" else
                f"consistent {cost} cost, weights " +
                ", ".join(f"{w:g}" for w in summary["cost"]["weights"]))
-    fig.suptitle(f"{what}, {summary['elements']} elements, {weights}")
+    fig.suptitle(f"{what}, {summary['elements']} elements, {weights}: magnitude on a log scale")
     save(fig, figures, f"lqr_{run}_gains")
 
 
