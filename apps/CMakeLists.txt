@@ -11,7 +11,8 @@ add_library(beamlqr_cli_commands STATIC
   fem_command.cpp
   lqr_command.cpp
   locality_command.cpp
-  convergence_command.cpp)
+  convergence_command.cpp
+  law_command.cpp)
 target_include_directories(beamlqr_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(beamlqr_cli_commands
   PUBLIC beamlqr::beamlqr CLI11::CLI11 nlohmann_json::nlohmann_json

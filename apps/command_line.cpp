@@ -32,6 +32,7 @@ CommandLine::CommandLine()
   add_lqr_command(app_, chosen_);
   add_locality_command(app_, chosen_);
   add_convergence_command(app_, chosen_);
+  add_law_command(app_, chosen_);
 }
 
 CommandRun CommandLine::parse(int argc, const char* const* argv) {

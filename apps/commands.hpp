@@ -35,4 +35,10 @@ void add_locality_command(CLI::App& app, CommandRun& chosen);
 /// against the infinite beam's prediction.
 void add_convergence_command(CLI::App& app, CommandRun& chosen);
 
+/// `beamlqr law [--lambdas 1,...,100] [--costs l2,energy] [--damping MODEL ...]
+/// [--initial-states equal-amplitude,equal-energy] --out DIR`: the locality law, J/J* - 1 of the
+/// best decentralized laws u = -d w_t and u = -(k w + d w_t) over the locality number Lambda on
+/// the FEM, analytic and infinite beam, and the thresholds Lambda*.
+void add_law_command(CLI::App& app, CommandRun& chosen);
+
 }  // namespace beamlqr::cli

@@ -26,4 +26,9 @@ double dense_lqr_bytes(double elements) {
   return dense_matrices_bytes(kHamiltonianWorkspaces, 2.0 * states);
 }
 
+double dense_modal_solve_bytes(double dofs) {
+  constexpr double kModalSolveMatrices = 6.0;
+  return dense_matrices_bytes(kModalSolveMatrices, dofs);
+}
+
 }  // namespace beamlqr::cli

@@ -18,4 +18,9 @@ namespace beamlqr::cli {
 /// reordering and refinement.
 [[nodiscard]] double dense_lqr_bytes(double elements);
 
+/// The dense symmetric generalized eigenproblem of `dofs` degrees of freedom, all modes and
+/// shapes (fem::compute_modal_model): the stiffness, its Cholesky factor, the reduced mass, the
+/// eigensolver's vectors and workspace, the shapes.
+[[nodiscard]] double dense_modal_solve_bytes(double dofs);
+
 }  // namespace beamlqr::cli

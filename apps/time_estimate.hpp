@@ -35,6 +35,17 @@ namespace beamlqr::cli {
 /// The dense generalized eigenproblem of the finite element beam (all modes).
 [[nodiscard]] double dense_modal_solve_seconds(double elements);
 
+/// The dense generalized eigenproblem of the clamped-clamped finite element beam on `elements`
+/// elements (2 (N_e - 1) DOFs, all modes and shapes): one per distinct mesh of the locality law
+/// sweep.
+[[nodiscard]] double law_mesh_seconds(double elements);
+
+/// One cost x damping x initial states x Lambda point of the locality law sweep: J* and the
+/// best u = -d w_t and u = -(k w + d w_t) (nested grid-then-Brent searches, O(modes) per
+/// trial) on its FEM, refined, analytic and infinite modes, `modes` in all, with its share of
+/// the threshold crossings.
+[[nodiscard]] double law_point_seconds(double modes);
+
 /// Evaluating `modes` analytic modes (or modal sums of that many terms) at `points` points.
 [[nodiscard]] double modal_evaluation_seconds(double modes, double points);
 

@@ -78,7 +78,8 @@ beamlqr_add_test_executable(sim_tests
 if(BEAMLQR_BUILD_APPS)
   beamlqr_add_test_executable(cli_tests
     SOURCES cli/roots_cli_test.cpp cli/kernel_cli_test.cpp cli/fem_cli_test.cpp
-            cli/lqr_cli_test.cpp cli/convergence_cli_test.cpp cli/progress_cli_test.cpp
+            cli/lqr_cli_test.cpp cli/convergence_cli_test.cpp cli/law_cli_test.cpp
+            cli/progress_cli_test.cpp
     LIBS beamlqr::io nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE
     BEAMLQR_CLI_PATH="$<TARGET_FILE:beamlqr_cli>")

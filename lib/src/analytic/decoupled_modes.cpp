@@ -86,7 +86,19 @@ std::pair<double, double> best_position_gain(const DecoupledModes& modes, double
                                              double reference, bool& at_edge) {
   const auto f = [&](double k) { return law_cost(modes, k, d); };
   const double at_zero = f(0.0);
-  const auto [k, value] = minimize_over_log_gain(f, reference, "position gain", &at_edge);
+  auto [k, value] = minimize_over_log_gain(f, reference, "position gain", &at_edge);
+  if (at_edge && k < reference) {
+    // The lowest grid point is best: the minimum lies in [0, its right neighbour], searched
+    // linearly in k (Brent, kBrentBits).
+    at_edge = false;
+    std::uintmax_t iterations = kBrentIterations;
+    const auto [k_low, low] = boost::math::tools::brent_find_minima(
+        f, 0.0, k * std::pow(10.0, 1.0 / kGridPointsPerDecade), kBrentBits, iterations);
+    if (low < value) {
+      k = k_low;
+      value = low;
+    }
+  }
   if (value >= at_zero) {
     at_edge = false;
     return {0.0, at_zero};

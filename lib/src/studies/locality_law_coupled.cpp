@@ -27,24 +27,24 @@ BeamStudyOptions setup(const CoupledLawSpec& spec, const ActuatorLayout& layout,
   return options;
 }
 
-void validate(const CoupledLawSpec& spec) {
-  LocalityLawSpec law = spec.law;
-  law.locality_numbers = spec.locality_numbers;
-  law.costs = spec.costs;
-  law.damping_models = spec.damping_models;
-  law.validate();  // Lambda list, damping models, weights, meshes
-  require(!spec.band_widths.empty(), "run_coupled_law: no band widths");
-  for (const double w : spec.band_widths)
-    require(std::isfinite(w) && w > 0.0,
-            "run_coupled_law: a band width must be finite and > 0, got " + std::to_string(w));
-  require(spec.damping_grid_points >= 3, "run_coupled_law: damping_grid_points must be >= 3, got " +
-                                             std::to_string(spec.damping_grid_points));
-}
-
 }  // namespace
 
+void CoupledLawSpec::validate() const {
+  LocalityLawSpec copy = law;
+  copy.locality_numbers = locality_numbers;
+  copy.costs = costs;
+  copy.damping_models = damping_models;
+  copy.validate();  // Lambda list, damping models, weights, meshes
+  require(!band_widths.empty(), "run_coupled_law: no band widths");
+  for (const double w : band_widths)
+    require(std::isfinite(w) && w > 0.0,
+            "run_coupled_law: a band width must be finite and > 0, got " + std::to_string(w));
+  require(damping_grid_points >= 3, "run_coupled_law: damping_grid_points must be >= 3, got " +
+                                        std::to_string(damping_grid_points));
+}
+
 std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec) {
-  validate(spec);
+  spec.validate();
   const double T = normalised_time_unit(spec.law.beam);
   std::vector<CoupledLawPoint> points;
   for (const fem::FieldCost cost : spec.costs) {

@@ -25,6 +25,10 @@ struct CoupledLawSpec {
   /// golden section to 1e-4 relative: gain_scale_search).
   int damping_grid_points = 13;
   control::CareOptions care;  ///< for the control field's coupled CARE
+
+  /// @throws std::invalid_argument on an empty list, a Lambda or band width not finite and
+  ///   > 0, fewer than 3 grid points, or as LocalityLawSpec::validate.
+  void validate() const;
 };
 
 struct CoupledBand {
@@ -53,8 +57,7 @@ struct CoupledLawPoint {
 };
 
 /// Runs every cost x damping model x Lambda.
-/// @throws std::invalid_argument on an empty list, a Lambda or band width not finite and > 0,
-///   or as LocalityLawSpec::validate.
+/// @throws std::invalid_argument as CoupledLawSpec::validate.
 /// @throws beamlqr::NumericalError if a Riccati equation has no stabilizing solution.
 [[nodiscard]] std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec);
 
