@@ -165,4 +165,21 @@ void write_summary(io::AtomicOutputDirectory& out, nlohmann::json summary,
   out.write("summary.json", summary.dump(2) + "\n");
 }
 
+CLI::Option* add_damping_option(CLI::App* sub, std::string& model) {
+  return sub->add_option("--damping", model,
+                         "damping model in place of Table 1's modal ratio 5e-5: none, modal:ZETA, "
+                         "external:ALPHA, kelvin-voigt:BETA, rayleigh:ALPHA,BETA (SI)");
+}
+
+void apply_damping_option(const std::string& model, studies::BeamStudyOptions& setup) {
+  if (model.empty()) return;
+  setup.damping = parse_damping_model(model);
+  setup.parameters.damping_ratio = 0.0;
+}
+
+std::string damping_text(const studies::BeamStudyOptions& setup) {
+  return setup.damping ? to_string(*setup.damping)
+                       : to_string(DampingModel::modal(setup.parameters.damping_ratio));
+}
+
 }  // namespace beamlqr::cli

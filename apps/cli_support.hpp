@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "beamlqr/io/atomic_output_directory.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 
 namespace beamlqr::cli {
 
@@ -77,5 +78,18 @@ struct ResourceEstimate {
 /// summary.json (numbers in shortest round-trip form).
 void write_summary(io::AtomicOutputDirectory& out, nlohmann::json summary,
                    const ResourceEstimate& estimate);
+
+/// Adds `--damping MODEL` to `sub`: a damping model in the text form of
+/// beamlqr::parse_damping_model (none, modal:ZETA, external:ALPHA, kelvin-voigt:BETA,
+/// rayleigh:ALPHA,BETA) in place of Table 1's constant modal ratio 5e-5.
+CLI::Option* add_damping_option(CLI::App* sub, std::string& model);
+
+/// Applies a --damping text (empty: not given, the parameters' ratio stays) to `setup`: its
+/// damping model, with the parameters' constant ratio set to 0.
+/// @throws std::invalid_argument naming the text (parse_damping_model).
+void apply_damping_option(const std::string& model, studies::BeamStudyOptions& setup);
+
+/// The damping of `setup` as text: its model, or "modal:ZETA" of the parameters' ratio.
+[[nodiscard]] std::string damping_text(const studies::BeamStudyOptions& setup);
 
 }  // namespace beamlqr::cli

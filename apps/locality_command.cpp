@@ -32,6 +32,7 @@ struct LocalityOptions {
   std::string half_widths = "0,1,2,4,8,16,32";
   std::string cases;  // all unless given
   bool cases_given = false;
+  std::string damping;  // Table 1's modal ratio unless given
   double max_memory_gib = kDefaultMaxMemoryGib;
   double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
@@ -75,6 +76,8 @@ studies::LocalityStudySpec make_spec(const LocalityOptions& options) {
     }
     spec.cases = std::move(chosen);
   }
+  for (studies::LocalityCase& locality_case : spec.cases)
+    apply_damping_option(options.damping, locality_case.setup);
   return spec;
 }
 
@@ -182,7 +185,11 @@ void run_locality(const LocalityOptions& options) {
   }
   out.write("locality_bands.csv", bands.to_string());
   out.write("locality_gains.csv", gains.to_string());
-  write_summary(out, {{"study", "locality"}, {"rows", summary_rows}}, {bytes, seconds});
+  write_summary(out,
+                {{"study", "locality"},
+                 {"damping", damping_text(spec.cases.front().setup)},
+                 {"rows", summary_rows}},
+                {bytes, seconds});
   out.commit();
   progress.clear();
   std::cout << "locality: " << rows.size() << " case x mesh runs written to " << options.out
@@ -205,6 +212,7 @@ void add_locality_command(CLI::App& app, CommandRun& chosen) {
       sub->add_option("--cases", options->cases,
                       "cost/layout cases (default all): paper/nodal, paper/point, l2/nodal, "
                       "l2/field, energy/nodal, energy/field");
+  add_damping_option(sub, options->damping);
   add_max_memory_option(sub, options->max_memory_gib);
   add_max_time_option(sub, options->max_time_seconds);
   add_quiet_flag(sub, options->quiet);

@@ -46,6 +46,7 @@ struct LqrOptions {
   std::string scenario = "distributed";
   std::string layout;  // empty: the scenario's
   std::string cost = "paper";
+  std::string damping;  // Table 1's modal ratio unless given
   std::string weights;  // empty: the cost's defaults
   std::string boundary_condition = "clamped-clamped";
   int elements = 50;
@@ -161,6 +162,7 @@ studies::LqrStudySpec make_spec(const LqrOptions &options) {
   spec.setup.boundary_condition = fem::parse_boundary_condition(options.boundary_condition);
   spec.setup.layout = parse_layout(options, point);
   spec.setup.cost = parse_cost(options);
+  apply_damping_option(options.damping, spec.setup);
   if (collocated) spec.controller = studies::CollocatedController{};
   spec.care.method = parse_method(options.method);
   require(std::isfinite(options.horizon) && options.horizon > 0.0,
@@ -383,6 +385,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
   nlohmann::json summary{{"study", "lqr"},
                          {"scenario", options.scenario},
                          {"layout", studies::to_string(spec.setup.layout)},
+                         {"damping", damping_text(spec.setup)},
                          {"controller", studies::to_string(spec.controller)},
                          {"boundary_condition", fem::to_string(spec.setup.boundary_condition)},
                          {"cost", cost_summary(spec.setup.cost, problem)},
@@ -497,6 +500,7 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
   sub->add_option("--layout", options->layout,
                   "actuators: nodal (a force and a torque at every free node) | field (a "
                   "control field in the Hermite basis) | point (default: the scenario's)");
+  add_damping_option(sub, options->damping);
   sub->add_option("--cost", options->cost,
                   "paper (modal weights, --q, --r) | l2 (int rho A (a w^2 + b w_t^2 + c u^2)) | "
                   "energy (int a EI w_xx^2 + rho A (b w_t^2 + c u^2))")

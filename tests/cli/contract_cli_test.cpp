@@ -80,6 +80,9 @@ const std::vector<BadInput> kBadInputs = {
     {"kernel --grid 0x20", "not a decimal integer"},
     {"fem --elements 1e2", "not a decimal integer"},
     {"lqr --samples 0x10", "not a decimal integer"},
+    {"lqr --damping modal:-1", "damping model 'modal:-1'"},
+    {"lqr --damping viscous", "unknown damping model 'viscous'"},
+    {"locality --damping rayleigh:1", "takes 2 coefficient"},
     {"kernel --ntr 0x5", "not a decimal integer"},
     // Real options are decimal (or p/q) too: no hex floats, inf, nan or spaces.
     {"lqr --horizon 0x1p3", "lqr --horizon: '0x1p3' is not a number"},

@@ -139,3 +139,21 @@ TEST_CASE("beamlqr law --help documents the subcommand", "[cli]") {
               "--velocity-weight", "--excited-modes", "--elements-per-width", "--min-elements",
               "--max-elements", "--thresholds", "--max-memory", "--max-time", "--quiet", "--out"});
 }
+
+TEST_CASE("beamlqr lqr and locality take a damping model", "[cli]") {
+  // No damping: J is that of the same LQR with zeta = 0, and the summary names the model.
+  const SuccessfulRun undamped("lqr-undamped",
+                               "lqr --scenario distributed --layout field --cost l2 --elements 10 "
+                               "--damping none --quiet");
+  CHECK(undamped.summary["damping"] == "none");
+  const SuccessfulRun paper("lqr-modal",
+                            "lqr --scenario distributed --layout field --cost l2 --elements 10 "
+                            "--quiet");
+  CHECK(paper.summary["damping"] == "modal:5e-05");
+  // Damping lowers the cost of the same initial state, by ~zeta at these weights.
+  CHECK(undamped.summary["J"].get<double>() > paper.summary["J"].get<double>());
+  const SuccessfulRun locality("locality-rayleigh",
+                               "locality --elements 10 --cases l2/field --half-widths 0 "
+                               "--damping rayleigh:0.01,1e-6 --quiet");
+  CHECK(locality.summary["damping"] == "rayleigh:0.01,1e-06");
+}
