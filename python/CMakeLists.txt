@@ -7,7 +7,8 @@
 # it (it would only lengthen the link), no strip (the dev preset keeps debug info).
 set(module_sources
   src/module.cpp src/array_arguments.cpp src/analytic_options.cpp src/care_bindings.cpp
-  src/lyapunov_bindings.cpp src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp)
+  src/lyapunov_bindings.cpp src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp
+  src/damping_bindings.cpp src/locality_law_bindings.cpp)
 pybind11_add_module(beamlqr_python NO_EXTRAS ${module_sources})
 # The import name is `beamlqr`; the target is not, so that it cannot clash with the library's.
 set_target_properties(beamlqr_python PROPERTIES OUTPUT_NAME beamlqr)
@@ -40,7 +41,7 @@ endif()
 # CTest test per file, against the module in the build tree.
 set(module_path "PYTHONPATH=$<TARGET_FILE_DIR:beamlqr_python>")
 foreach(test_module test_care test_errors test_scipy_agreement test_analytic test_fem
-                    test_studies test_stub)
+                    test_studies test_locality_law test_stub)
   add_test(NAME python:${test_module}
            COMMAND ${Python3_EXECUTABLE} -B -m unittest -v ${test_module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
@@ -48,16 +49,19 @@ foreach(test_module test_care test_errors test_scipy_agreement test_analytic tes
     ENVIRONMENT "${module_path};OPENBLAS_NUM_THREADS=1")
 endforeach()
 
-# The README's example, run from an installed copy (tests/run_readme_example.cmake).
-add_test(NAME python:readme_example
-  COMMAND ${CMAKE_COMMAND}
-    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPYTHON=${Python3_EXECUTABLE}
-    -DINSTALL_DIR=${BEAMLQR_PYTHON_INSTALL_DIR}
-    -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/tests/readme_example.py
-    -DREADME=${PROJECT_SOURCE_DIR}/README.md
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-example-work
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_readme_example.cmake)
-set_tests_properties(python:readme_example PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install)
+# The README's examples, each run from an installed copy (tests/run_readme_example.cmake).
+foreach(example readme_example readme_locality_example)
+  string(REPLACE "_" "-" work_dir ${example})
+  add_test(NAME python:${example}
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPYTHON=${Python3_EXECUTABLE}
+      -DINSTALL_DIR=${BEAMLQR_PYTHON_INSTALL_DIR}
+      -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/tests/${example}.py
+      -DREADME=${PROJECT_SOURCE_DIR}/README.md
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${work_dir}-work
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_readme_example.cmake)
+  set_tests_properties(python:${example} PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install)
+endforeach()
 
 # The report's Figure 2 regenerated from Python alone (papers/lqr-decentralization/python/).
 add_test(NAME python:kernel_figure2_example

@@ -5,10 +5,12 @@
 
 namespace beamlqr::python {
 
-void bind_care(pybind11::module_& module);      // solve_care, lqr, CareResult, residuals
-void bind_lyapunov(pybind11::module_& module);  // solve_lyapunov, static_gain_cost
-void bind_analytic(pybind11::module_& module);  // roots, modes, kernels, Green's function
-void bind_fem(pybind11::module_& module);       // BeamParameters, BeamModel, ModalModel
-void bind_studies(pybind11::module_& module);   // LQR problems of the paper, kernel study
+void bind_care(pybind11::module_& module);          // solve_care, lqr, CareResult, residuals
+void bind_lyapunov(pybind11::module_& module);      // solve_lyapunov, static_gain_cost
+void bind_analytic(pybind11::module_& module);      // roots, modes, kernels, Green's function
+void bind_fem(pybind11::module_& module);           // BeamParameters, BeamModel, ModalModel
+void bind_damping(pybind11::module_& module);       // DampingKind, DampingModel, their text form
+void bind_studies(pybind11::module_& module);       // LQR problems of the paper, kernel study
+void bind_locality_law(pybind11::module_& module);  // locality-law sweep, decay-rate calibration
 
 }  // namespace beamlqr::python

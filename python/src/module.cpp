@@ -29,5 +29,7 @@ PYBIND11_MODULE(beamlqr, module) {
   beamlqr::python::bind_lyapunov(module);
   beamlqr::python::bind_analytic(module);
   beamlqr::python::bind_fem(module);
+  beamlqr::python::bind_damping(module);
   beamlqr::python::bind_studies(module);
+  beamlqr::python::bind_locality_law(module);
 }
