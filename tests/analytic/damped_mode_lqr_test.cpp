@@ -117,3 +117,30 @@ TEST_CASE("damped_mode_lqr refuses bad data", "[damped_mode_lqr]") {
   CHECK_THROWS_AS(mode_feedback_cost({1.0, 0.0, 1.0, 1.0, 1.0}, 0.0, 0.0), std::invalid_argument);
   CHECK_THROWS_AS(mode_feedback_cost({1.0, 0.0, 1.0, 1.0, 1.0}, -2.0, 1.0), std::invalid_argument);
 }
+
+TEST_CASE("the optimal velocity gain's high-mode limit: a delta part or none",
+          "[damped_mode_lqr]") {
+  // derivations/locality-law.md, Section 4: K_v = sum (p22_n / c) phi_n phi_n has a delta part
+  // of weight lim p22_n / c when that limit is a nonzero constant. L2 cost (q = a), b, c fixed.
+  const double a = 1.0, b = 0.01, c = 1e-4;
+  const auto gain = [&](double omega, double gamma) {
+    return damped_mode_lqr({omega * omega, gamma, a, b, c}).velocity_gain;
+  };
+  const double delta = std::sqrt(b / c);  // no damping: sqrt(b / c)
+  const double alpha = 3.0;               // external: sqrt(alpha^2 + b / c) - alpha
+  for (const double omega : {1e3, 1e5, 1e7}) {
+    // The remainder is the position gain's share 2 p12 / c ~ a / (c omega^2) of b / c.
+    CHECK(gain(omega, 0.0) == Approx(delta).epsilon(10.0 * a / (b * omega * omega) + 1e-15));
+    CHECK(gain(omega, alpha) ==
+          Approx(std::hypot(alpha, delta) - alpha).epsilon(10.0 * a / (b * omega * omega) + 1e-15));
+  }
+  // Constant modal ratio: gamma = 2 zeta omega, the gain falls like b / (2 c gamma) ~ 1/omega;
+  // Kelvin-Voigt gamma = beta omega^2: like 1/omega^2. No delta part.
+  const double zeta = 5e-5, beta = 1e-6;
+  for (const double omega : {1e7, 1e9}) {
+    const double modal = gain(omega, 2.0 * zeta * omega);
+    CHECK(modal == Approx(b / (2.0 * c * 2.0 * zeta * omega)).epsilon(1e-3));
+    const double kv = gain(omega, beta * omega * omega);
+    CHECK(kv == Approx(b / (2.0 * c * beta * omega * omega)).epsilon(1e-3));
+  }
+}
