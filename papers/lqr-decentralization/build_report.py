@@ -16,6 +16,9 @@ import pathlib
 import re
 import sys
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent / "plots"))
+from damping_label import damping_label  # noqa: E402
+
 DATA = None
 
 
@@ -224,6 +227,39 @@ def locality_table():
                  + [f"J/J_LQR, k = {k}" for k in shown] + ["u = −c w_t: J/J_LQR"], body)
 
 
+def locality_damping_table():
+    """The k = 0 band and u = -c w_t of the consistent costs with Table 1's modal ratio and with
+    no damping (`locality --damping none`), on every mesh."""
+    damped = rows("locality", "locality_bands.csv")
+    undamped = rows("locality-undamped", "locality_bands.csv")
+    damped_gains = rows("locality", "locality_gains.csv")
+    undamped_gains = rows("locality-undamped", "locality_gains.csv")
+
+    def band0(table, case, elements):
+        for b in table:
+            if b["case"] == case and b["elements"] == elements and float(b["half_width_nodes"]) == 0:
+                return band_cell(b)
+        return "–"
+
+    def decentralized(table, case, elements):
+        for g in table:
+            if g["case"] == case and g["elements"] == elements:
+                return fmt(float(g["decentralized_J_ratio"]), 5)
+        return "–"
+
+    body = []
+    for g in damped_gains:
+        case, elements = g["case"], g["elements"]
+        if case.startswith("paper"):
+            continue
+        body.append([CASE_LABELS.get(case, case), str(int(float(elements))),
+                     band0(damped, case, elements), band0(undamped, case, elements),
+                     decentralized(damped_gains, case, elements),
+                     decentralized(undamped_gains, case, elements)])
+    return table(["cost, actuators", "N_e", "k = 0 band, ζ = 5·10⁻⁵", "k = 0 band, no damping",
+                  "u = −c w_t, ζ = 5·10⁻⁵", "u = −c w_t, no damping"], body)
+
+
 def section_decentralized_excess():
     """The range of J/J_LQR - 1 of u = -c w_t over the consistent costs and every mesh, in %."""
     excess = [100 * (float(g["decentralized_J_ratio"]) - 1)
@@ -251,6 +287,116 @@ def locality_split_table(elements_text="50"):
                      cell["displacement_banded_J_ratio"], cell["velocity_banded_J_ratio"]])
     return table(["cost, actuators", "k (nodes)", "both banded", "only F₁ banded",
                   "only F₂ banded"], body)
+
+
+# ---------------------------------------------------------------- the locality law
+LAW_COSTS = {"l2": "L²", "energy": "energy"}
+LAW_STATES = {"equal-amplitude": "paper's x₀", "equal-energy": "trace(P X₀)"}
+
+
+def law_number(text, digits=3):
+    value = float(text) if text not in (None, "") else math.nan
+    return fmt(value, digits) if math.isfinite(value) else "–"
+
+
+def law_window(row, source):
+    """'Λ < upper' or 'lower < Λ < upper' from a thresholds row; '–' bounds not crossed."""
+    lower, upper = row[f"{source}_lower"], row[f"{source}_upper"]
+    lo = float(lower) if lower not in ("", "nan") else math.nan
+    hi = float(upper) if upper not in ("", "nan") else math.nan
+    if math.isnan(hi) and math.isnan(lo):
+        return "whole sweep" if source else "–"
+    text = f"{fmt(lo, 3)} < Λ" if math.isfinite(lo) else "Λ"
+    return text + (f" < {fmt(hi, 4)}" if math.isfinite(hi) else " (to 100)")
+
+
+def law_threshold_table(threshold_text="0.01"):
+    """Per cost, damping model and initial states: the window of Lambda where u = -d w_t (and
+    u = -(k w + d w_t)) stays within the threshold of J*, FEM, analytic and infinite beam."""
+    threshold = float(threshold_text)
+    found = [r for r in rows("law", "law_thresholds.csv")
+             if abs(float(r["threshold"]) - threshold) < 1e-12]
+    points = rows("law", "law_points.csv")
+    body = []
+    keys = list(dict.fromkeys((r["cost"], r["damping"], r["initial_states"]) for r in found))
+    for cost, damping, states in keys:
+        mine = {r["law"]: r for r in found if (r["cost"], r["damping"], r["initial_states"])
+                == (cost, damping, states)}
+        excess = [float(p["fem_damping_excess"]) for p in points
+                  if (p["cost"], p["damping"], p["initial_states"]) == (cost, damping, states)]
+        never = all(e > threshold for e in excess)
+        cell = (lambda law, source: "never" if never and law == "damping"
+                else law_window(mine[law], source))
+        body.append([LAW_COSTS[cost], damping_label(damping), LAW_STATES[states],
+                     cell("damping", "fem"), cell("damping", "analytic"),
+                     cell("damping", "infinite"), cell("stiffness-damping", "fem")])
+    return table(["cost", "damping", "J over", f"u = −d w_t within {fmt(100 * threshold, 2)} %: FEM",
+                  "analytic modes", "infinite beam", "u = −(k w + d w_t): FEM"], body)
+
+
+def law_matched_table():
+    """Every cost x damping model at the control weight whose LQR decays at the target rate."""
+    body = []
+    for m in rows("law", "law_matched.csv"):
+        if m["reachable"] != "1":
+            body.append([LAW_COSTS[m["cost"]], damping_label(m["damping"]), "unreachable",
+                         f"best {fmt(float(m['best_decay_rate']), 4)} s⁻¹"] + ["–"] * 7)
+            continue
+        body.append([LAW_COSTS[m["cost"]], damping_label(m["damping"]), fmt(float(m["lambda"]), 4),
+                     fmt(float(m["control_weight"]), 3),
+                     fmt(float(m["damping_excess"]), 2), fmt(float(m["equal_energy_damping_excess"]), 2),
+                     fmt(float(m["stiffness_damping_excess"]), 2),
+                     f"{fmt(float(m['optimal_decay_rate']), 4)} / {fmt(float(m['damping_decay_rate']), 4)}",
+                     f"{fmt(float(m['optimal_settling_time_s']), 3)} / {fmt(float(m['damping_settling_time_s']), 3)}",
+                     f"{fmt(float(m['optimal_peak_effort']), 3)} / {fmt(float(m['damping_peak_effort']), 3)}",
+                     fmt(float(m["damping_d"]), 4)])
+    return table(["cost", "damping", "Λ", "c", "u = −d w_t: J/J* − 1 (x₀)", "(trace P X₀)",
+                  "u = −(k w + d w_t): J/J* − 1 (x₀)", "slowest decay LQR / −d w_t (s⁻¹)",
+                  "1 % settling LQR / −d w_t (s)", "peak RMS effort LQR / −d w_t (m/s²)",
+                  "best d (s⁻¹)"], body)
+
+
+def law_coupled_table():
+    """The coupled checks: bands of physical half-width and node-local nodal loads."""
+    found = rows("law", "law_coupled.csv")
+    body = []
+    keys = list(dict.fromkeys((r["cost"], r["damping"], r["lambda"]) for r in found))
+    for cost, damping, lam in keys:
+        mine = [r for r in found if (r["cost"], r["damping"], r["lambda"]) == (cost, damping, lam)]
+        first = mine[0]
+        agreement = abs(float(first["J_lqr"]) / float(first["J_decoupled"]) - 1)
+        bands = []
+        for b in mine:
+            ratio = float(b["band_J_ratio"])
+            value = (fmt(ratio - 1, 2) if b["band_stabilizing"] == "1" and math.isfinite(ratio)
+                     else "unstable")
+            bands.append(f"{value} ({fmt(float(b['band_half_width_m']), 3)} m)")
+        body.append([LAW_COSTS[cost], damping_label(damping), fmt(float(lam), 3),
+                     str(int(float(first["elements"]))), fmt(agreement, 2),
+                     fmt(float(first["node_local_J_ratio"]) - 1, 3)] + bands)
+    widths = [fmt(float(b["band_widths"]), 2) for b in found[:3]]
+    return table(["cost", "damping", "Λ", "N_e", "|J*_CARE / J*_closed form − 1|",
+                  "node-local f = −d diag(M) q̇: J/J* − 1"]
+                 + [f"band s = {w} × 3.27 L/Λ: J/J* − 1" for w in widths], body)
+
+
+def section_law_star(argument="l2/none/equal-amplitude/damping/0.01/fem_upper"):
+    """One threshold crossing as text, e.g. Λ* of u = -d w_t for the L2 cost without damping."""
+    cost, damping, states, law, threshold, column = argument.split("/")
+    for r in rows("law", "law_thresholds.csv"):
+        if ((r["cost"], r["damping"], r["initial_states"], r["law"]) == (cost, damping, states, law)
+                and abs(float(r["threshold"]) - float(threshold)) < 1e-12):
+            return law_number(r[column], 3)
+    raise KeyError(argument)
+
+
+def section_law_matched(argument="l2/none/damping_excess"):
+    """One matched-performance number as text."""
+    cost, damping, column = argument.split("/")
+    for m in rows("law", "law_matched.csv"):
+        if (m["cost"], m["damping"]) == (cost, damping):
+            return law_number(m[column], 2)
+    raise KeyError(argument)
 
 
 # ---------------------------------------------------------------- FEM kernels against the PDE

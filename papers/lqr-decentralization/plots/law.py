@@ -19,27 +19,12 @@ import sys
 
 import matplotlib.pyplot as plt
 
+from damping_label import damping_label
 from plot_common import read_rows, save
 
 COSTS = {"l2": "consistent L² cost", "energy": "consistent energy cost"}
 STATES = {"equal-amplitude": "paper's x₀ (modes 1–15, equal amplitude)",
           "equal-energy": "trace(P X₀), equal energy in modes 1–15"}
-
-
-def damping_label(text):
-    kind, _, values = text.partition(":")
-    numbers = [float(v) for v in values.split(",")] if values else []
-    if kind == "none":
-        return "no damping"
-    if kind == "modal":
-        return f"constant modal ζ = {numbers[0]:.3g}"
-    if kind == "external":
-        return f"external α M, α = {numbers[0]:.3g} 1/s"
-    if kind == "kelvin-voigt":
-        return f"Kelvin–Voigt β K, β = {numbers[0]:.3g} s"
-    if kind == "rayleigh":
-        return f"Rayleigh α M + β K, α = {numbers[0]:.3g} 1/s, β = {numbers[1]:.3g} s"
-    return text
 
 
 MARKERS = ["o", "s", "^", "D", "v", "P"]
