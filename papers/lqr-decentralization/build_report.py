@@ -367,6 +367,9 @@ def law_coupled_table():
         agreement = abs(float(first["J_lqr"]) / float(first["J_decoupled"]) - 1)
         bands = []
         for b in mine:
+            if float(b["band_half_width_nodes"]) >= float(b["elements"]):
+                bands.append("whole beam (s ≥ L)")
+                continue
             ratio = float(b["band_J_ratio"])
             value = (fmt(ratio - 1, 2) if b["band_stabilizing"] == "1" and math.isfinite(ratio)
                      else "unstable")
