@@ -42,7 +42,7 @@ beamlqr_add_module(analytic
           src/analytic/feedback_kernel.cpp src/analytic/feedback_kernel_limit.cpp
           src/analytic/infinite_beam_kernel.cpp src/analytic/damped_mode_lqr.cpp
           src/analytic/decoupled_modes.cpp src/analytic/locality_law.cpp
-          src/analytic/decoupled_response.cpp
+          src/analytic/decoupled_response.cpp src/analytic/damped_feedback_kernel.cpp
   DEPENDS core
   PRIVATE_LIBS Boost::headers GSL::gsl)
 
@@ -142,3 +142,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/beamlqrConfigVersion.cmake
         DESTINATION ${BEAMLQR_CMAKE_DIR})
+# The license (GPL-3.0-or-later) with the package: share/doc/beamlqr/LICENSE.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})

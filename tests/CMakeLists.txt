@@ -23,7 +23,7 @@ beamlqr_add_test_executable(analytic_tests
           analytic/feedback_kernel_test.cpp analytic/feedback_kernel_limit_test.cpp
           analytic/infinite_beam_kernel_test.cpp analytic/damping_model_test.cpp
           analytic/damped_mode_lqr_test.cpp analytic/locality_law_test.cpp
-          analytic/decoupled_response_test.cpp
+          analytic/decoupled_response_test.cpp analytic/damped_feedback_kernel_test.cpp
   LIBS beamlqr::analytic beamlqr::analysis Boost::headers)
 
 # The fem tests compose fem with analytic (the cross-validation) and control (the consistent
@@ -33,6 +33,7 @@ beamlqr_add_test_executable(fem_tests
           fem/modal_model_test.cpp fem/loads_test.cpp fem/modal_state_space_test.cpp
           fem/convergence_test.cpp fem/consistent_cost_test.cpp
           fem/feedback_kernel_test.cpp fem/stiffness_factor_test.cpp
+          fem/damped_feedback_kernel_fem_test.cpp
   LIBS beamlqr::fem beamlqr::analytic beamlqr::control Boost::headers)
 
 beamlqr_add_test_executable(io_tests

@@ -5,6 +5,7 @@
 #include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/analysis/kernel_profile_metrics.hpp"
 #include "beamlqr/analytic/beam_spectra.hpp"
+#include "beamlqr/analytic/damped_feedback_kernel.hpp"
 #include "beamlqr/analytic/damped_mode_lqr.hpp"
 #include "beamlqr/analytic/decoupled_modes.hpp"
 #include "beamlqr/analytic/decoupled_response.hpp"
