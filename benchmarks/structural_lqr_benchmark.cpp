@@ -146,6 +146,21 @@ void BM_StructuralLqr_ControlFieldFactored(benchmark::State& state) {
 void BM_StructuralLqr_ControlFieldCoupled(benchmark::State& state) {
   time_structural_lqr(state, Layout::ControlField, false);
 }
+// One solve with the modal basis of a StructuralLqrFactorization made beforehand: what a sweep
+// over control weights pays per weight (beside BM_StructuralLqr_ControlField, which includes
+// the eigenproblem).
+void BM_StructuralLqr_ControlFieldReusedBasis(benchmark::State& state) {
+  const int elements = static_cast<int>(state.range(0));
+  const Problem problem = beam_problem(Layout::ControlField, elements);
+  const beamlqr::control::StructuralLqrFactorization factorization(problem.system);
+  StructuralLqrResult result;
+  for (auto _ : state) {
+    result = factorization.solve(problem.cost);
+    benchmark::DoNotOptimize(result.care.gain.data());
+  }
+  set_counters(state, problem, result.care);
+  state.counters["closed_form"] = result.closed_form ? 1.0 : 0.0;
+}
 void BM_StructuralLqr_PointForces(benchmark::State& state) {
   time_structural_lqr(state, Layout::PointForces, true);
 }
@@ -170,6 +185,7 @@ void nodal_sizes(benchmark::internal::Benchmark* benchmark) { elements(benchmark
 
 BENCHMARK(BM_StructuralLqr_ControlField)->Apply(all_sizes);
 BENCHMARK(BM_StructuralLqr_ControlFieldFactored)->Apply(all_sizes);
+BENCHMARK(BM_StructuralLqr_ControlFieldReusedBasis)->Apply(all_sizes);
 BENCHMARK(BM_StructuralLqr_ControlFieldCoupled)->Apply(all_sizes);
 BENCHMARK(BM_StructuralLqr_PointForces)->Apply(all_sizes);
 BENCHMARK(BM_NodalSolveCare_ControlField)->Apply(nodal_sizes);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/loads.hpp"
@@ -518,4 +519,32 @@ TEST_CASE("a stiffness factor gives the low frequencies to eps omega_max / omega
   problem.system.stiffness_factor = MatrixXd::Ones(3, 2);
   CHECK_THROWS_WITH(structural_lqr(problem.system, problem.cost),
                     Contains("stiffness factor B must have"));
+}
+
+TEST_CASE("a factorization solves every cost as structural_lqr does, bit for bit", "[control]") {
+  // The modal basis is computed once; each solve must return exactly what the one-shot call
+  // returns, on the closed form (consistent costs) and on the coupled path (point forces).
+  for (const Problem& problem : {consistent_beam(12), point_force_beam(12)}) {
+    const beamlqr::control::StructuralLqrFactorization factorization(problem.system);
+    for (const double c : {1e-6, 0.01, 10.0}) {
+      StructuralCost cost = problem.cost;
+      cost.control = (c / problem.cost.control(0, 0)) * problem.cost.control;
+      const StructuralLqrResult once = structural_lqr(problem.system, cost);
+      const StructuralLqrResult reused = factorization.solve(cost);
+      CHECK(reused.closed_form == once.closed_form);
+      CHECK(reused.care.P == once.care.P);
+      CHECK(reused.care.gain == once.care.gain);
+      CHECK(reused.frequencies == once.frequencies);
+      CHECK(reused.care.relative_residual == once.care.relative_residual);
+      CHECK(factorization.frequencies() == once.frequencies);
+    }
+  }
+  // The system is checked when the factorization is made, the cost when it is used.
+  Problem bad = consistent_beam(4);
+  bad.system.mass(0, 1) += 1.0;
+  CHECK_THROWS_AS(beamlqr::control::StructuralLqrFactorization(bad.system), std::invalid_argument);
+  const beamlqr::control::StructuralLqrFactorization good(consistent_beam(4).system);
+  StructuralCost wrong = consistent_beam(4).cost;
+  wrong.control = -wrong.control;
+  CHECK_THROWS_AS(good.solve(wrong), std::invalid_argument);
 }

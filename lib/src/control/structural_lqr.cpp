@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "hamiltonian_balancing.hpp"
@@ -414,7 +415,7 @@ void require_factor(const char* name, const char* of, const Matrix& F, const Mat
                                to_text(bound));
 }
 
-void validate(const StructuralSystem& system, const StructuralCost& cost) {
+void validate_system(const StructuralSystem& system) {
   const Eigen::Index n = system.mass.rows();
   const Eigen::Index m = system.input.cols();
   require(n > 0 && system.mass.cols() == n,
@@ -426,9 +427,6 @@ void validate(const StructuralSystem& system, const StructuralCost& cost) {
   require_size("K", system.stiffness, n, n);
   if (system.damping.size() > 0) require_size("C", system.damping, n, n);
   require_size("L", system.input, n, m);
-  require_size("Q_q", cost.displacement, n, n);
-  require_size("Q_v", cost.velocity, n, n);
-  require_size("R", cost.control, m, m);
   require(std::isfinite(system.modal_damping_ratio) && system.modal_damping_ratio >= 0.0,
           kFunction + ": modal_damping_ratio must be finite and >= 0, got " +
               to_text(system.modal_damping_ratio));
@@ -438,19 +436,51 @@ void validate(const StructuralSystem& system, const StructuralCost& cost) {
   detail::require_symmetric(kFunction, "M", system.mass);
   detail::require_symmetric(kFunction, "K", system.stiffness);
   if (system.damping.size() > 0) detail::require_symmetric(kFunction, "C", system.damping);
+  require_factor("the stiffness factor B", "K", system.stiffness_factor, system.stiffness);
+}
+
+void validate_cost(const StructuralSystem& system, const StructuralCost& cost) {
+  const Eigen::Index n = system.mass.rows();
+  const Eigen::Index m = system.input.cols();
+  require_size("Q_q", cost.displacement, n, n);
+  require_size("Q_v", cost.velocity, n, n);
+  require_size("R", cost.control, m, m);
   detail::require_symmetric(kFunction, "Q_q", cost.displacement);
   detail::require_symmetric(kFunction, "Q_v", cost.velocity);
   detail::require_symmetric(kFunction, "R", cost.control);
-  require_factor("the stiffness factor B", "K", system.stiffness_factor, system.stiffness);
   require_factor("the displacement weight factor W", "Q_q", cost.displacement_factor,
                  cost.displacement);
 }
 
 }  // namespace
 
+/// The system and its modal basis, shared by every solve (step 1 of structural_lqr).
+struct StructuralLqrFactorization::Basis {
+  StructuralSystem system;
+  ModalBasis modes;
+};
+
+StructuralLqrFactorization::StructuralLqrFactorization(StructuralSystem system) {
+  validate_system(system);
+  ModalBasis modes = modal_basis(system.mass, system.stiffness, system.stiffness_factor);
+  basis_ = std::make_shared<const Basis>(Basis{std::move(system), std::move(modes)});
+}
+
+const Eigen::VectorXd& StructuralLqrFactorization::frequencies() const noexcept {
+  return basis_->modes.frequencies;
+}
+
 StructuralLqrResult structural_lqr(const StructuralSystem& system, const StructuralCost& cost,
                                    const StructuralLqrOptions& options) {
-  validate(system, cost);
+  validate_system(system);
+  validate_cost(system, cost);  // before the eigenproblem: bad costs fail fast
+  return StructuralLqrFactorization(system).solve(cost, options);
+}
+
+StructuralLqrResult StructuralLqrFactorization::solve(const StructuralCost& cost,
+                                                      const StructuralLqrOptions& options) const {
+  const StructuralSystem& system = basis_->system;
+  validate_cost(system, cost);
   const Eigen::Index n = system.mass.rows();
   ModalProblem problem;
   const Matrix R = symmetric_part(cost.control);
@@ -459,7 +489,7 @@ StructuralLqrResult structural_lqr(const StructuralSystem& system, const Structu
           kFunction + ": R is not positive definite (Cholesky factorization failed or a pivot " +
               "is below m eps max |R|)");
 
-  const ModalBasis basis = modal_basis(system.mass, system.stiffness, system.stiffness_factor);
+  const ModalBasis& basis = basis_->modes;
   const Matrix& Phi = basis.shapes;
 
   // C, and D = Phi^T C Phi: modal damping C = M Phi diag(2 zeta omega) Phi^T M has

@@ -44,22 +44,32 @@ void require_memory(const std::string& where, double estimated_bytes, double lim
               advice + ", or raise the limit)");
 }
 
-control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,
-                                               const fem::FieldCostWeights& weights) {
-  const fem::NodalCost nodal = fem::consistent_cost(model, cost, weights);
+control::StructuralSystem control_field_system(const fem::BeamModel& model) {
   control::StructuralSystem system;
   system.mass = Eigen::MatrixXd(model.mass());
   system.stiffness = Eigen::MatrixXd(model.stiffness());
   system.input = fem::control_field_input_matrix(model);
   // K = B^T B: the low frequencies to eps omega_max / omega instead of eps (omega_max / omega)^2.
-  const Eigen::MatrixXd factor(fem::stiffness_factor(model));
-  system.stiffness_factor = factor;
+  system.stiffness_factor = Eigen::MatrixXd(fem::stiffness_factor(model));
+  return system;
+}
+
+control::StructuralCost control_field_cost(const fem::BeamModel& model, fem::FieldCost cost,
+                                           const fem::FieldCostWeights& weights) {
+  const fem::NodalCost nodal = fem::consistent_cost(model, cost, weights);
   control::StructuralCost nodal_cost{Eigen::MatrixXd(nodal.displacement),
                                      Eigen::MatrixXd(nodal.velocity),
                                      Eigen::MatrixXd(nodal.control), Eigen::MatrixXd()};
-  if (cost == fem::FieldCost::Energy)
-    nodal_cost.displacement_factor = std::sqrt(weights.displacement) * factor;  // Q_q = a K
-  return control::structural_lqr(system, nodal_cost);
+  if (cost == fem::FieldCost::Energy)  // Q_q = a K = (sqrt(a) B)^T (sqrt(a) B)
+    nodal_cost.displacement_factor =
+        std::sqrt(weights.displacement) * Eigen::MatrixXd(fem::stiffness_factor(model));
+  return nodal_cost;
+}
+
+control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,
+                                               const fem::FieldCostWeights& weights) {
+  return control::structural_lqr(control_field_system(model),
+                                 control_field_cost(model, cost, weights));
 }
 
 }  // namespace beamlqr::studies::detail

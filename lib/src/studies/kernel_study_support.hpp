@@ -34,9 +34,15 @@ Eigen::VectorXd as_vector(const std::vector<double>& values);
 void require_memory(const std::string& where, double estimated_bytes, double limit_bytes,
                     const std::string& advice);
 
-/// The LQR of M q'' + K q = M u for a control field u with the consistent `cost`
-/// (fem/consistent_cost.hpp): decoupled in the FEM modes, so control::structural_lqr takes its
-/// closed form.
+/// M q'' + K q = M u for a control field u on `model`, with the stiffness factor K = B^T B.
+control::StructuralSystem control_field_system(const fem::BeamModel& model);
+
+/// The nodal matrices of the consistent `cost` (fem/consistent_cost.hpp) on `model`.
+control::StructuralCost control_field_cost(const fem::BeamModel& model, fem::FieldCost cost,
+                                           const fem::FieldCostWeights& weights);
+
+/// The LQR of control_field_system with control_field_cost: decoupled in the FEM modes, so
+/// control::structural_lqr takes its closed form.
 control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,
                                                const fem::FieldCostWeights& weights);
 

@@ -90,6 +90,10 @@ KernelWidthResult run_kernel_width_study(const KernelWidthSpec& spec) {
   const fem::BeamModel model(fem::normalized_beam_parameters(spec.fem_elements));
   const Eigen::MatrixXd basis = fem::deflection_basis_matrix(model, grid);
   const Eigen::MatrixXd at_x0 = fem::deflection_basis_matrix(model, {spec.x0});
+  // The modal basis does not depend on c: one eigenproblem for every weight.
+  const double basis_start = cpu_seconds();
+  const control::StructuralLqrFactorization factorization(detail::control_field_system(model));
+  result.fem_seconds += cpu_seconds() - basis_start;
 
   for (Eigen::Index j = 0; j < columns; ++j) {
     const double c = spec.control_weights[static_cast<std::size_t>(j)];
@@ -112,8 +116,8 @@ KernelWidthResult run_kernel_width_study(const KernelWidthSpec& spec) {
     const double fem_start = cpu_seconds();
     result.analytic_seconds += fem_start - analytic_start;
 
-    const control::StructuralLqrResult lqr =
-        detail::control_field_lqr(model, fem::FieldCost::L2, fem::FieldCostWeights{1.0, 1.0, c});
+    const control::StructuralLqrResult lqr = factorization.solve(
+        detail::control_field_cost(model, fem::FieldCost::L2, fem::FieldCostWeights{1.0, 1.0, c}));
     const fem::FemFeedbackKernel kernel = fem::fem_feedback_kernel(model, lqr.displacement_gain);
     result.fem_profiles.col(j) = basis * (at_x0 * kernel.coefficients).transpose();
     sample.fem = measure_shape(result.points, result.fem_profiles.col(j), spec.x0, 0.0);

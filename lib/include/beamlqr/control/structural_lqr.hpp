@@ -4,6 +4,7 @@
 /// form, solved in mass-normalised modal energy coordinates.
 
 #include <Eigen/Dense>
+#include <memory>
 
 #include "beamlqr/control/care.hpp"
 
@@ -85,5 +86,30 @@ struct StructuralLqrResult {
 [[nodiscard]] StructuralLqrResult structural_lqr(const StructuralSystem& system,
                                                  const StructuralCost& cost,
                                                  const StructuralLqrOptions& options = {});
+
+/// structural_lqr split in two: step 1 (the modal basis of (K, M), a dense symmetric
+/// eigenproblem or SVD, ~9 n^3 flops) once per system, then steps 2-4 for each cost. A solve
+/// still forms the modal weights, the nodal P and gains and the nodal residual, a few dense
+/// products of order n (O(n^3) as well, in BLAS-3; bench_structural_lqr measures a solve
+/// beside the one-shot call), so a sweep over control weights pays for one eigenproblem.
+/// solve(cost, options) returns what structural_lqr(system, cost, options) returns, bit for bit.
+/// Copies share the basis (immutable); solve is const and may run concurrently.
+class StructuralLqrFactorization {
+ public:
+  /// @throws std::invalid_argument as structural_lqr on the system's data (M, K, C, L, the
+  ///   stiffness factor, the damping ratio).
+  explicit StructuralLqrFactorization(StructuralSystem system);
+
+  /// @throws as structural_lqr on the cost and the solve.
+  [[nodiscard]] StructuralLqrResult solve(const StructuralCost& cost,
+                                          const StructuralLqrOptions& options = {}) const;
+
+  /// omega_i of (K, M), ascending, rad/s.
+  [[nodiscard]] const Eigen::VectorXd& frequencies() const noexcept;
+
+ private:
+  struct Basis;
+  std::shared_ptr<const Basis> basis_;
+};
 
 }  // namespace beamlqr::control
