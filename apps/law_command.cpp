@@ -181,7 +181,7 @@ std::set<int> meshes_of(const studies::LocalityLawSpec& spec) {
   return meshes;
 }
 
-constexpr double kPointColumns = 32.0;
+constexpr double kPointColumns = 36.0;
 constexpr double kThresholdColumns = 11.0;
 
 // Bytes at the peak: the dense eigenproblem of the finest mesh (the refined mesh of the largest
@@ -282,8 +282,10 @@ void run_law(const LawOptions& options) {
     for (const char* column : {"damping_excess", "stiffness_damping_excess", "damping_d",
                                "stiffness_damping_d", "stiffness_damping_k"})
       point_header.push_back(std::string(model) + "_" + column);
-  for (const char* column : {"optimal_decay_rate", "damping_decay_rate",
-                             "stiffness_damping_decay_rate", "analytic_optimal_decay_rate"})
+  for (const char* column :
+       {"optimal_decay_rate", "damping_decay_rate", "stiffness_damping_decay_rate",
+        "analytic_optimal_decay_rate", "optimal_settling_time_s", "damping_settling_time_s",
+        "optimal_peak_effort", "damping_peak_effort"})
     point_header.emplace_back(column);
   io::CsvTable points(point_header);
   nlohmann::json point_json = nlohmann::json::array();
@@ -303,9 +305,11 @@ void run_law(const LawOptions& options) {
       row.emplace_back(finite(e->stiffness_damping.velocity_gain));
       row.emplace_back(finite(e->stiffness_damping.position_gain));
     }
-    for (const double rate : {p.optimal_decay_rate, p.damping_decay_rate,
-                              p.stiffness_damping_decay_rate, p.analytic_optimal_decay_rate})
-      row.emplace_back(finite(rate));
+    for (const double value :
+         {p.optimal_decay_rate, p.damping_decay_rate, p.stiffness_damping_decay_rate,
+          p.analytic_optimal_decay_rate, p.optimal_settling_time, p.damping_settling_time,
+          p.optimal_peak_effort, p.damping_peak_effort})
+      row.emplace_back(finite(value));
     points.add_row(std::move(row));
     point_json.push_back(
         {{"cost", fem::to_string(p.cost)},
@@ -323,7 +327,11 @@ void run_law(const LawOptions& options) {
          {"optimal_decay_rate", finite_or_null(p.optimal_decay_rate)},
          {"damping_decay_rate", finite_or_null(p.damping_decay_rate)},
          {"stiffness_damping_decay_rate", finite_or_null(p.stiffness_damping_decay_rate)},
-         {"analytic_optimal_decay_rate", finite_or_null(p.analytic_optimal_decay_rate)}});
+         {"analytic_optimal_decay_rate", finite_or_null(p.analytic_optimal_decay_rate)},
+         {"optimal_settling_time_s", finite_or_null(p.optimal_settling_time)},
+         {"damping_settling_time_s", finite_or_null(p.damping_settling_time)},
+         {"optimal_peak_effort", finite_or_null(p.optimal_peak_effort)},
+         {"damping_peak_effort", finite_or_null(p.damping_peak_effort)}});
   }
   // A window end the sweep does not reach is NaN: "nan" in the CSV, null in the JSON.
   io::CsvTable thresholds({"cost", "damping", "initial_states", "law", "threshold",

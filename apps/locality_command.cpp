@@ -90,11 +90,19 @@ double memory_estimate(const studies::LocalityStudySpec& spec) {
          csv_table_bytes(runs * static_cast<double>(spec.half_widths.size()), kBandColumns);
 }
 
+// Seconds of one case x mesh run: its Riccati equation and bands, and the responses of the LQR
+// and of u = -c w_t (an eigendecomposition of the closed loop, counted as one more band's
+// solves, and the propagation to every sample).
+double run_seconds(double elements, const studies::LocalityStudySpec& spec) {
+  constexpr double kResponses = 2.0;
+  return locality_run_seconds(elements, static_cast<double>(spec.half_widths.size()) + 1.0) +
+         kResponses * response_samples_seconds(elements, spec.response.samples);
+}
+
 // Seconds on one core: every case x mesh run, one after another.
 double time_estimate(const studies::LocalityStudySpec& spec) {
   double seconds = 0.0;
-  for (const int elements : spec.elements)
-    seconds += locality_run_seconds(elements, static_cast<double>(spec.half_widths.size()));
+  for (const int elements : spec.elements) seconds += run_seconds(elements, spec);
   return static_cast<double>(spec.cases.size()) * seconds;
 }
 
@@ -103,7 +111,6 @@ double time_estimate(const studies::LocalityStudySpec& spec) {
 std::vector<studies::LocalityRow> run_with_progress(const studies::LocalityStudySpec& spec,
                                                     double estimate_seconds, Progress& progress) {
   const std::size_t runs = spec.cases.size() * spec.elements.size();
-  const double half_widths = static_cast<double>(spec.half_widths.size());
   std::vector<studies::LocalityRow> rows;
   studies::LocalityStudySpec one = spec;
   double left = estimate_seconds;
@@ -112,7 +119,7 @@ std::vector<studies::LocalityRow> run_with_progress(const studies::LocalityStudy
       progress.step(locality_case.name + ", " + std::to_string(elements) + " elements (" +
                     std::to_string(rows.size() + 1) + "/" + std::to_string(runs) + ", about " +
                     format_duration(left) + " left)");
-      left = std::max(0.0, left - locality_run_seconds(elements, half_widths));
+      left = std::max(0.0, left - run_seconds(elements, spec));
       one.cases = {locality_case};
       one.elements = {elements};
       rows.push_back(std::move(studies::run_locality_study(one).front()));
@@ -123,6 +130,15 @@ std::vector<studies::LocalityRow> run_with_progress(const studies::LocalityStudy
 
 nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// A controller's slowest decay rate, 1 % settling time (null if not reached in the response's
+// horizon) and peak effort.
+nlohmann::json speed_json(const studies::ControllerSpeed& speed) {
+  return {{"slowest_decay_rate", speed.slowest_decay_rate},
+          {"settling_time_s", speed.settling_time_s ? nlohmann::json(*speed.settling_time_s)
+                                                    : nlohmann::json(nullptr)},
+          {"peak_control_effort", speed.peak_control_effort}};
 }
 
 void run_locality(const LocalityOptions& options) {
@@ -145,7 +161,9 @@ void run_locality(const LocalityOptions& options) {
   io::CsvTable gains({"case", "elements", "node_spacing_m", "care_relative_residual", "J_lqr",
                       "f_1z_decay_rate_per_m", "f_1z_bandwidth_99_m", "f_2z_decay_rate_per_m",
                       "f_2z_bandwidth_99_m", "f_1_asymmetry", "decentralized_damping",
-                      "decentralized_J_ratio", "decentralized_max_real"});
+                      "decentralized_J_ratio", "decentralized_max_real", "lqr_decay_rate",
+                      "lqr_settling_time_s", "lqr_peak_control_effort", "decentralized_decay_rate",
+                      "decentralized_settling_time_s", "decentralized_peak_control_effort"});
   nlohmann::json summary_rows = nlohmann::json::array();
   for (const studies::LocalityRow& row : rows) {
     nlohmann::json band_rows = nlohmann::json::array();
@@ -170,7 +188,11 @@ void run_locality(const LocalityOptions& options) {
                    row.displacement.bandwidth_99_m, row.velocity.decay_rate_per_m,
                    row.velocity.bandwidth_99_m, row.displacement_asymmetry,
                    row.decentralized.best_damping, finite(row.decentralized.cost_ratio),
-                   row.decentralized.closed_loop_max_real});
+                   row.decentralized.closed_loop_max_real, row.lqr_speed.slowest_decay_rate,
+                   row.lqr_speed.settling_time_s.value_or(nan), row.lqr_speed.peak_control_effort,
+                   row.decentralized.speed.slowest_decay_rate,
+                   row.decentralized.speed.settling_time_s.value_or(nan),
+                   row.decentralized.speed.peak_control_effort});
     summary_rows.push_back({{"case", row.case_name},
                             {"elements", row.elements},
                             {"care_relative_residual", row.care_relative_residual},
@@ -178,9 +200,11 @@ void run_locality(const LocalityOptions& options) {
                             {"f_1z_bandwidth_99_m", row.displacement.bandwidth_99_m},
                             {"f_2z_bandwidth_99_m", row.velocity.bandwidth_99_m},
                             {"f_1_asymmetry", finite_or_null(row.displacement_asymmetry)},
+                            {"lqr_speed", speed_json(row.lqr_speed)},
                             {"decentralized",
                              {{"damping", row.decentralized.best_damping},
-                              {"J_ratio_to_lqr", finite_or_null(row.decentralized.cost_ratio)}}},
+                              {"J_ratio_to_lqr", finite_or_null(row.decentralized.cost_ratio)},
+                              {"speed", speed_json(row.decentralized.speed)}}},
                             {"bands", band_rows}});
   }
   out.write("locality_bands.csv", bands.to_string());

@@ -42,6 +42,17 @@ TEST_CASE("run_locality_study on a small beam, every case", "[studies][locality]
     CHECK(row.decentralized.closed_loop_max_real < 0.0);  // passive damping is stabilizing
     CHECK(row.displacement.bandwidth_99_m >= 0.0);
     CHECK(row.displacement.bandwidth_99_m <= 1.0);  // within the beam's length
+    // Each controller's speed: the decay rate is the rightmost pole's, and a settling time,
+    // where the energy falls to 1 % within the horizon, lies inside it.
+    CHECK(row.decentralized.speed.slowest_decay_rate == -row.decentralized.closed_loop_max_real);
+    CHECK(row.lqr_speed.slowest_decay_rate > 0.0);
+    for (const auto* speed : {&row.lqr_speed, &row.decentralized.speed}) {
+      if (speed->settling_time_s) {
+        CHECK(*speed->settling_time_s > 0.0);
+        CHECK(*speed->settling_time_s <= spec.response.horizon_s);
+      }
+      CHECK(speed->peak_control_effort > 0.0);
+    }
   }
   // Consistent weights on nodal loads: F_1 = M Phi diag(p12) Phi^T M is symmetric; the
   // paper's R = r I on newtons and newton-metres is not.

@@ -16,6 +16,7 @@ namespace {
 constexpr double kSettlingFraction = 0.01;
 constexpr double kStepsPerTimeScale = 20.0;
 constexpr double kHorizonMargin = 1.5;
+constexpr double kFineTimeScales = 200.0;
 
 }  // namespace
 
@@ -64,18 +65,23 @@ DecoupledResponseSummary decoupled_response(const DecoupledModes& modes, const M
     fastest = std::max({fastest, std::sqrt(w), g});  // |s| <= max(sqrt(w), g)
   }
   const double horizon = kHorizonMargin * std::log(1.0 / kSettlingFraction) / (2.0 * slowest);
-  double h = (2.0 * 3.141592653589793 / fastest) / kStepsPerTimeScale;
-  const double steps = std::ceil(horizon / h);
-  if (steps > static_cast<double>(max_samples)) h = horizon / static_cast<double>(max_samples);
-  const long count = static_cast<long>(std::ceil(horizon / h));
+  // Two grids: the fine step over the first kFineTimeScales fast time scales, where the peak
+  // effort lies, then the coarsest step that keeps the total within max_samples.
+  const double fine = (2.0 * 3.141592653589793 / fastest) / kStepsPerTimeScale;
+  const long fine_count =
+      static_cast<long>(std::min(std::ceil(horizon / fine), kFineTimeScales * kStepsPerTimeScale));
+  const double rest = std::max(0.0, horizon - static_cast<double>(fine_count) * fine);
+  const double coarse = std::max(fine, rest / static_cast<double>(max_samples));
+  const long coarse_count = static_cast<long>(std::ceil(rest / coarse));
 
-  std::vector<Eigen::Matrix2d> step;
+  std::vector<Eigen::Matrix2d> fine_step, coarse_step;
   std::vector<Eigen::Vector2d> state;
   for (const Eigen::Index i : excited) {
     Eigen::Matrix2d A;
     A << 0.0, 1.0, -(modes.stiffness(i) + law.position_gains(i)),
         -(modes.damping(i) + law.velocity_gains(i));
-    step.push_back((A * h).exp());
+    fine_step.push_back((A * fine).exp());
+    coarse_step.push_back((A * coarse).exp());
     state.emplace_back(std::sqrt(modes.initial_variance(i)), 0.0);
   }
   const auto energy_and_effort = [&](double& energy, double& effort2) {
@@ -92,16 +98,22 @@ DecoupledResponseSummary decoupled_response(const DecoupledModes& modes, const M
   double energy0 = 0.0, effort2 = 0.0;
   energy_and_effort(energy0, effort2);
   DecoupledResponseSummary summary;
-  summary.time_step = h;
-  summary.horizon = static_cast<double>(count) * h;
+  summary.time_step = coarse;
   double peak2 = effort2;
-  for (long t = 1; t <= count; ++t) {
-    for (std::size_t j = 0; j < excited.size(); ++j) state[j] = step[j] * state[j];
+  double t = 0.0;
+  for (long j = 1; j <= fine_count + coarse_count; ++j) {
+    const bool in_fine = j <= fine_count;
+    const std::vector<Eigen::Matrix2d>& step = in_fine ? fine_step : coarse_step;
+    for (std::size_t k = 0; k < excited.size(); ++k) state[k] = step[k] * state[k];
+    t = in_fine
+            ? static_cast<double>(j) * fine
+            : static_cast<double>(fine_count) * fine + static_cast<double>(j - fine_count) * coarse;
     double energy = 0.0;
     energy_and_effort(energy, effort2);
     peak2 = std::max(peak2, effort2);
-    if (energy > kSettlingFraction * energy0) summary.settling_time = static_cast<double>(t) * h;
+    if (energy > kSettlingFraction * energy0) summary.settling_time = t;
   }
+  summary.horizon = t;
   summary.peak_effort = std::sqrt(peak2);
   return summary;
 }

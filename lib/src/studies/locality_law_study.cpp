@@ -98,6 +98,26 @@ double refine_crossing(const std::function<double(double)>& excess_at,
   return std::exp(0.5 * (a + b));
 }
 
+// Settling times and peak efforts of the LQR and of the best u = -d w_t from the paper's x0.
+void set_speed(const LocalityLawSpec& spec, const analytic::DecoupledModes& modes,
+               analytic::InitialStates states, LocalityLawPoint& p) {
+  constexpr long kSweepSamples = 200'000;
+  if (states != analytic::InitialStates::EqualAmplitude) {
+    p.optimal_settling_time = p.damping_settling_time = kNaN;
+    p.optimal_peak_effort = p.damping_peak_effort = kNaN;
+    return;
+  }
+  const double rms = std::sqrt(spec.beam.mass_per_length() * spec.beam.length);
+  const auto optimal =
+      analytic::decoupled_response(modes, analytic::optimal_modal_law(modes), kSweepSamples);
+  const auto uniform = analytic::decoupled_response(
+      modes, analytic::uniform_modal_law(modes, 0.0, p.fem.damping.velocity_gain), kSweepSamples);
+  p.optimal_settling_time = optimal.settling_time;
+  p.damping_settling_time = uniform.settling_time;
+  p.optimal_peak_effort = optimal.peak_effort / rms;
+  p.damping_peak_effort = uniform.peak_effort / rms;
+}
+
 MatchedLaw matched_law(const LocalityLawSpec& spec, fem::FieldCost cost,
                        const DampingModel& damping, const Eigen::VectorXd& frequencies) {
   MatchedLaw m;
@@ -328,6 +348,7 @@ LocalityLawResult run_locality_law(const LocalityLawSpec& spec) {
           p.stiffness_damping_decay_rate = analytic::uniform_law_decay_rate(
               coarse, p.fem.stiffness_damping.position_gain, p.fem.stiffness_damping.velocity_gain);
           p.analytic_optimal_decay_rate = analytic::optimal_decay_rate(clamped) / T;
+          set_speed(spec, coarse, states, p);
           for (const UniformLawKind law :
                {UniformLawKind::Damping, UniformLawKind::StiffnessDamping})
             result.max_refinement_change = std::max(

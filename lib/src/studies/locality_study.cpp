@@ -30,6 +30,17 @@ void validate(const LocalityStudySpec& spec) {
               std::to_string(spec.damping_grid_points));
 }
 
+// Decay rate from the poles, settling time and peak effort from the exact response.
+ControllerSpeed controller_speed(const BeamStudy& study, const Eigen::MatrixXd& gain,
+                                 const LocalityStudySpec& spec) {
+  ControllerSpeed speed;
+  speed.slowest_decay_rate = -controller_performance(study.problem, gain).closed_loop_max_real;
+  const ClosedLoopResponse response = simulate_linear_response(study, gain, spec.response);
+  speed.settling_time_s = response.settling_time_s;
+  speed.peak_control_effort = response.peak_control_effort;
+  return speed;
+}
+
 const LocalitySummary& named(const GainMaps& maps, const char* name) {
   for (const LocalitySummary& summary : maps.locality)
     if (summary.name == name) return summary;
@@ -54,6 +65,7 @@ DecentralizedDamping decentralized_damping(const BeamStudy& study, const control
   result.cost_ratio = search.best_cost / J_lqr;
   result.closed_loop_max_real =
       controller_performance(problem, search.best_scale * base).closed_loop_max_real;
+  result.speed = controller_speed(study, search.best_scale * base, spec);
   return result;
 }
 
@@ -71,6 +83,7 @@ LocalityRow run_case(const LocalityCase& locality_case, int elements,
   row.node_spacing_m = study.model.parameters().element_length();
   row.care_relative_residual = lqr.relative_residual;
   row.J_lqr = problem.x0.dot(lqr.P * problem.x0);
+  row.lqr_speed = controller_speed(study, lqr.gain, spec);
   row.bands = band_tradeoff(study, lqr.gain, row.J_lqr, spec.half_widths);
   const NodalGains nodal = nodal_gains(lqr.gain, study.modal, study.model.mass());
   const GainMaps maps = gain_maps(study, nodal);

@@ -25,7 +25,7 @@ struct ModalLaw {
 
 struct DecoupledResponseSummary {
   /// The last time at which E(t) = sum_i (omega_i^2 x_i^2 + x_i'^2) exceeds 1 % of E(0), on
-  /// the sampling grid (resolution `time_step`).
+  /// the sampling grid (resolution `time_step`, the coarse step).
   double settling_time = 0.0;
   /// max_t sqrt(sum_i v_i(t)^2): in mass-normalised modes, sqrt(int rho A u^2 dx).
   double peak_effort = 0.0;
@@ -34,10 +34,12 @@ struct DecoupledResponseSummary {
 };
 
 /// Samples the excited modes (X_i > 0) exactly, x(t_j + h) = e^{A_i h} x(t_j) with e^{A_i h}
-/// of each 2x2 closed loop from Eigen's matrix exponential, at h = a twentieth of the
-/// fastest excited closed-loop period or time constant, up to a horizon of 1.5 ln(100) /
-/// (2 sigma_min) past which no excited mode's energy can exceed 1 % (sigma_min the slowest
-/// excited decay rate), with at most `max_samples` steps (h grows to fit).
+/// of each 2x2 closed loop from Eigen's matrix exponential, up to a horizon of
+/// 1.5 ln(100) / (2 sigma_min) past which no excited mode's energy can exceed 1 % (sigma_min
+/// the slowest excited decay rate): at h = a twentieth of the fastest excited time scale
+/// 2 pi / max(sqrt(omega^2 + k), gamma + d) over the first 200 such scales (the initial
+/// transient, where the peak effort lies), then at the coarsest step, never finer, that keeps
+/// that part within `max_samples` steps (`time_step`: the settling time's resolution).
 /// O(excited modes x samples).
 /// @throws std::invalid_argument on gains of the wrong size, a law that leaves an excited mode
 ///   unstable, or max_samples < 100.

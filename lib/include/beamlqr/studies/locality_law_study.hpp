@@ -98,6 +98,13 @@ struct LocalityLawPoint {
   double stiffness_damping_decay_rate = 0.0;
   /// The LQR's slowest decay rate over the first analytic_modes clamped-beam modes, 1/s.
   double analytic_optimal_decay_rate = 0.0;
+  /// From the paper's x0 (EqualAmplitude points; NaN for EqualEnergy, a covariance), FEM mesh:
+  /// 1 % energy settling times, s, and peak RMS efforts sqrt(int u^2 dx / L), m/s^2, of the
+  /// LQR and of the best u = -d w_t (analytic/decoupled_response.hpp, at most 2e5 coarse steps).
+  double optimal_settling_time = 0.0;
+  double damping_settling_time = 0.0;
+  double optimal_peak_effort = 0.0;
+  double damping_peak_effort = 0.0;
 };
 
 /// Which decentralized law a threshold is about.

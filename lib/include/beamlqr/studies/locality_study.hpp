@@ -5,6 +5,7 @@
 /// the displacement gains, only the velocity gains), the locality of its gain rows in
 /// physical length, and the fully decentralized law u = -c w_t alone.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,17 @@ struct LocalityStudySpec {
   double damping_max_scale = 1e3;
   int damping_grid_points = 13;              ///< half a decade apart
   double damping_relative_tolerance = 1e-3;  ///< of the golden-section bracket in c
+  /// The responses that state each controller's 1 % settling time and peak effort (exact
+  /// propagation from the paper's x0; a settling time beyond the horizon is not reached).
+  ResponseOptions response{10.0, 4001, 0.01};
+};
+
+/// How fast a controller is and what it asks of the actuators: the numbers every comparison
+/// of controllers states beside J.
+struct ControllerSpeed {
+  double slowest_decay_rate = 0.0;        ///< -max Re lambda(A - B F), 1/s
+  std::optional<double> settling_time_s;  ///< 1 % of the initial energy; empty if not reached
+  double peak_control_effort = 0.0;       ///< max_{i,k} |u_i(t_k)| on the response's grid
 };
 
 /// u = -c w_t alone, with the best c: each actuator feeds back only the velocity at itself.
@@ -47,6 +59,7 @@ struct DecentralizedDamping {
   double best_damping = 0.0;
   double cost_ratio = 0.0;  ///< J(c) / J_LQR
   double closed_loop_max_real = 0.0;
+  ControllerSpeed speed;  ///< of u = -c w_t with the best c
 };
 
 /// The results of one case on one mesh.
@@ -56,6 +69,7 @@ struct LocalityRow {
   double node_spacing_m = 0.0;
   double care_relative_residual = 0.0;
   double J_lqr = 0.0;
+  ControllerSpeed lqr_speed;            ///< of the LQR
   std::vector<BandedGainResult> bands;  ///< one per half width
   LocalitySummary displacement;         ///< of F_1 (all inputs, all free DOFs)
   LocalitySummary velocity;             ///< of F_2
