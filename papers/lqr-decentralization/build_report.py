@@ -227,6 +227,41 @@ def locality_table():
                  + [f"J/J_LQR, k = {k}" for k in shown] + ["u = −c w_t: J/J_LQR"], body)
 
 
+def locality_speed_table():
+    """Per cost, layout and mesh: the slowest decay rate, 1 % settling time and peak effort of
+    the LQR and of u = -c w_t (exact responses from the paper's x0 over 10 s)."""
+    body = []
+    for g in rows("locality", "locality_gains.csv"):
+        def cell(prefix):
+            settling = float(g[f"{prefix}_settling_time_s"])
+            return [fmt(float(g[f"{prefix}_decay_rate"]), 4),
+                    fmt(settling, 3) if math.isfinite(settling) else "> 10",
+                    fmt(float(g[f"{prefix}_peak_control_effort"]), 3)]
+        body.append([CASE_LABELS.get(g["case"], g["case"]), str(int(float(g["elements"])))]
+                    + cell("lqr") + cell("decentralized"))
+    return table(["cost, actuators", "N_e", "LQR: slowest decay (s⁻¹)", "LQR: 1 % settling (s)",
+                  "LQR: peak |u_i|", "u = −c w_t: slowest decay (s⁻¹)",
+                  "u = −c w_t: 1 % settling (s)", "u = −c w_t: peak |u_i|"], body)
+
+
+def law_speed_table(argument="none"):
+    """The LQR beside the best u = -d w_t at a few Lambda of the sweep, paper's x0, FEM mesh."""
+    wanted = [1.0, 10 ** 0.5, 10.0, 10 ** 1.5, 100.0]
+    body = []
+    for p in rows("law", "law_points.csv"):
+        lam = float(p["lambda"])
+        if (p["damping"] != argument or p["initial_states"] != "equal-amplitude"
+                or not any(abs(lam / w - 1) < 1e-9 for w in wanted)):
+            continue
+        body.append([LAW_COSTS[p["cost"]], fmt(lam, 3), fmt(float(p["fem_damping_excess"]), 2),
+                     f"{fmt(float(p['optimal_decay_rate']), 3)} / {fmt(float(p['damping_decay_rate']), 3)}",
+                     f"{fmt(float(p['optimal_settling_time_s']), 3)} / {fmt(float(p['damping_settling_time_s']), 3)}",
+                     f"{fmt(float(p['optimal_peak_effort']), 3)} / {fmt(float(p['damping_peak_effort']), 3)}"])
+    return table(["cost", "Λ", "u = −d w_t: J/J* − 1", "slowest decay LQR / −d w_t (s⁻¹)",
+                  "1 % energy settling LQR / −d w_t (s)", "peak RMS effort LQR / −d w_t (m/s²)"],
+                 body)
+
+
 def locality_damping_table():
     """The k = 0 band and u = -c w_t of the consistent costs with Table 1's modal ratio and with
     no damping (`locality --damping none`), on every mesh."""
