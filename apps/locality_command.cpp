@@ -91,12 +91,11 @@ double memory_estimate(const studies::LocalityStudySpec& spec) {
 }
 
 // Seconds of one case x mesh run: its Riccati equation and bands, and the responses of the LQR
-// and of u = -c w_t (an eigendecomposition of the closed loop, counted as one more band's
-// solves, and the propagation to every sample).
+// and of u = -c w_t, counted as one more band's solves (measured: the two responses at 100
+// elements add less than their propagation rate predicts, 11.1 s against 11.6 s before them,
+// for `--elements 100 --cases paper/nodal,l2/field`).
 double run_seconds(double elements, const studies::LocalityStudySpec& spec) {
-  constexpr double kResponses = 2.0;
-  return locality_run_seconds(elements, static_cast<double>(spec.half_widths.size()) + 1.0) +
-         kResponses * response_samples_seconds(elements, spec.response.samples);
+  return locality_run_seconds(elements, static_cast<double>(spec.half_widths.size()) + 1.0);
 }
 
 // Seconds on one core: every case x mesh run, one after another.
