@@ -395,39 +395,73 @@ void run_law(const LawOptions& options) {
                             {"damping_d", finite_or_null(d)}});
   }
   // The coupled checks: bands of physical half-width and node-local nodal loads.
-  io::CsvTable coupled_table({"cost", "damping", "lambda", "elements", "care_relative_residual",
-                              "J_lqr", "J_decoupled", "node_local_d", "node_local_J_ratio",
-                              "node_local_max_real", "band_widths", "band_half_width_m",
-                              "band_half_width_nodes", "band_stabilizing", "band_J_ratio",
-                              "band_max_real"});
+  io::CsvTable coupled_table({"cost",
+                              "damping",
+                              "lambda",
+                              "elements",
+                              "care_relative_residual",
+                              "J_lqr",
+                              "J_decoupled",
+                              "node_local_d",
+                              "node_local_J_ratio",
+                              "node_local_max_real",
+                              "band_widths",
+                              "band_half_width_m",
+                              "band_half_width_nodes",
+                              "band_stabilizing",
+                              "band_J_ratio",
+                              "band_max_real",
+                              "J_lqr_equal_energy",
+                              "node_local_d_equal_energy",
+                              "node_local_J_ratio_equal_energy",
+                              "band_J_ratio_equal_energy"});
   nlohmann::json coupled_json = nlohmann::json::array();
   for (const studies::CoupledLawPoint& p : coupled) {
     nlohmann::json bands = nlohmann::json::array();
     for (const studies::CoupledBand& b : p.bands) {
-      coupled_table.add_row(
-          {std::string(fem::to_string(p.cost)), to_string(p.damping), p.locality_number,
-           static_cast<double>(p.elements), p.care_relative_residual, p.J_lqr, p.J_decoupled,
-           p.node_local_damping, finite(p.node_local_cost_ratio), p.node_local_max_real, b.widths,
-           b.half_width_m, static_cast<double>(b.half_width_nodes), b.stabilizing ? 1.0 : 0.0,
-           finite(b.cost_ratio), b.closed_loop_max_real});
+      coupled_table.add_row({std::string(fem::to_string(p.cost)),
+                             to_string(p.damping),
+                             p.locality_number,
+                             static_cast<double>(p.elements),
+                             p.care_relative_residual,
+                             p.J_lqr,
+                             p.J_decoupled,
+                             p.node_local_damping,
+                             finite(p.node_local_cost_ratio),
+                             p.node_local_max_real,
+                             b.widths,
+                             b.half_width_m,
+                             static_cast<double>(b.half_width_nodes),
+                             b.stabilizing ? 1.0 : 0.0,
+                             finite(b.cost_ratio),
+                             b.closed_loop_max_real,
+                             p.J_lqr_equal_energy,
+                             p.node_local_damping_equal_energy,
+                             finite(p.node_local_cost_ratio_equal_energy),
+                             finite(b.cost_ratio_equal_energy)});
       bands.push_back({{"widths", b.widths},
                        {"half_width_m", b.half_width_m},
                        {"half_width_nodes", b.half_width_nodes},
                        {"stabilizing", b.stabilizing},
                        {"J_ratio", finite_or_null(b.cost_ratio)},
+                       {"J_ratio_equal_energy", finite_or_null(b.cost_ratio_equal_energy)},
                        {"max_real", b.closed_loop_max_real}});
     }
-    coupled_json.push_back({{"cost", fem::to_string(p.cost)},
-                            {"damping", to_string(p.damping)},
-                            {"lambda", p.locality_number},
-                            {"elements", p.elements},
-                            {"care_relative_residual", p.care_relative_residual},
-                            {"J_lqr", p.J_lqr},
-                            {"J_decoupled", p.J_decoupled},
-                            {"node_local_d", p.node_local_damping},
-                            {"node_local_J_ratio", finite_or_null(p.node_local_cost_ratio)},
-                            {"node_local_max_real", p.node_local_max_real},
-                            {"bands", bands}});
+    coupled_json.push_back(
+        {{"cost", fem::to_string(p.cost)},
+         {"damping", to_string(p.damping)},
+         {"lambda", p.locality_number},
+         {"elements", p.elements},
+         {"care_relative_residual", p.care_relative_residual},
+         {"J_lqr", p.J_lqr},
+         {"J_decoupled", p.J_decoupled},
+         {"node_local_d", p.node_local_damping},
+         {"node_local_J_ratio", finite_or_null(p.node_local_cost_ratio)},
+         {"node_local_max_real", p.node_local_max_real},
+         {"J_lqr_equal_energy", p.J_lqr_equal_energy},
+         {"node_local_d_equal_energy", p.node_local_damping_equal_energy},
+         {"node_local_J_ratio_equal_energy", finite_or_null(p.node_local_cost_ratio_equal_energy)},
+         {"bands", bands}});
   }
   out.write("law_points.csv", points.to_string());
   out.write("law_thresholds.csv", thresholds.to_string());

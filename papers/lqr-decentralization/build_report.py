@@ -406,16 +406,18 @@ def law_coupled_table():
                 bands.append("whole beam (s ≥ L)")
                 continue
             ratio = float(b["band_J_ratio"])
-            value = (fmt(ratio - 1, 2) if b["band_stabilizing"] == "1" and math.isfinite(ratio)
-                     else "unstable")
+            trace = float(b["band_J_ratio_equal_energy"])
+            value = (f"{fmt(ratio - 1, 2)} / {fmt(trace - 1, 2)}"
+                     if b["band_stabilizing"] == "1" and math.isfinite(ratio) else "unstable")
             bands.append(f"{value} ({fmt(float(b['band_half_width_m']), 3)} m)")
         body.append([LAW_COSTS[cost], damping_label(damping), fmt(float(lam), 3),
                      str(int(float(first["elements"]))), fmt(agreement, 2),
-                     fmt(float(first["node_local_J_ratio"]) - 1, 3)] + bands)
+                     f"{fmt(float(first['node_local_J_ratio']) - 1, 3)} / "
+                     f"{fmt(float(first['node_local_J_ratio_equal_energy']) - 1, 3)}"] + bands)
     widths = [fmt(float(b["band_widths"]), 2) for b in found[:3]]
     return table(["cost", "damping", "Λ", "N_e", "|J*_CARE / J*_closed form − 1|",
-                  "node-local f = −d diag(M) q̇: J/J* − 1"]
-                 + [f"band s = {w} × 3.27 L/Λ: J/J* − 1" for w in widths], body)
+                  "node-local f = −d diag(M) q̇: J/J* − 1 (x₀ / trace P X₀)"]
+                 + [f"band s = {w} × 3.27 L/Λ: J/J* − 1 (x₀ / trace P X₀)" for w in widths], body)
 
 
 def section_law_star(argument="l2/none/equal-amplitude/damping/0.01/fem_upper"):

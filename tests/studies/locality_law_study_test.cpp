@@ -206,9 +206,22 @@ TEST_CASE("the coupled checks agree with the decoupled law", "[locality_law_stud
     // and its condition on these meshes keeps P to ~1e-9 (the CARE's forward error estimate).
     CHECK(p.J_lqr == Approx(p.J_decoupled).epsilon(1e-7));
     CHECK(p.node_local_cost_ratio >= 1.0 - 1e-9);
+    // The LQR is optimal for every initial state, so also over the covariance; the decoupled
+    // closed forms give trace(P X0) independently.
+    CHECK(p.node_local_cost_ratio_equal_energy >= 1.0 - 1e-9);
+    fem::BeamParameters beam = spec.law.beam;
+    beam.elements = p.elements;
+    const double c = spec.law.displacement_weight *
+                     std::pow(studies::normalised_time_unit(beam), 4.0) /
+                     std::pow(p.locality_number, 8.0);
+    const analytic::DecoupledModes modes =
+        studies::fem_law_modes(spec.law, fem::compute_modal_model(fem::BeamModel(beam)).frequencies,
+                               p.cost, p.damping, analytic::InitialStates::EqualEnergy, c);
+    CHECK(p.J_lqr_equal_energy == Approx(analytic::optimal_cost(modes)).epsilon(1e-7));
     for (const studies::CoupledBand& band : p.bands) {
       CHECK(band.half_width_m == Approx(band.half_width_nodes * 1.0 / p.elements));
       if (band.stabilizing) CHECK(band.cost_ratio >= 1.0 - 1e-9);
+      if (band.stabilizing) CHECK(band.cost_ratio_equal_energy >= 1.0 - 1e-9);
     }
   }
   spec.band_widths = {-1.0};

@@ -1,10 +1,15 @@
 #include "beamlqr/studies/locality_law_coupled.hpp"
 
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
+#include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/control/lqr.hpp"
+#include "beamlqr/control/lyapunov.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/studies/beam_study.hpp"
 #include "beamlqr/studies/closed_loop_study.hpp"
@@ -25,6 +30,42 @@ BeamStudyOptions setup(const CoupledLawSpec& spec, const ActuatorLayout& layout,
   options.cost = FieldCostSpec{cost, {spec.law.displacement_weight, spec.law.velocity_weight, c}};
   options.damping = damping;
   return options;
+}
+
+// trace(S X0) of u = -F x, S the closed loop's cost-to-go (A_F^T S + S A_F + Q + F^T R F = 0),
+// X0 = diag(x0_variance); +inf if F does not stabilize.
+double covariance_cost(const LqrProblem& problem, const Eigen::MatrixXd& gain,
+                       const Eigen::VectorXd& x0_variance) {
+  if (!controller_performance(problem, gain).stabilizing)
+    return std::numeric_limits<double>::infinity();
+  const Eigen::MatrixXd closed = problem.A - problem.B * gain;
+  Eigen::MatrixXd weight = problem.Q + gain.transpose() * problem.R * gain;
+  weight = (0.5 * (weight + weight.transpose())).eval();
+  const Eigen::MatrixXd S = control::solve_lyapunov(closed, weight);
+  return S.diagonal().dot(x0_variance);
+}
+
+// The sweep's equal-energy covariance in modal coordinates (q_m, q_m'): 1 / (m omega_i^2) on
+// the first m displacements.
+Eigen::VectorXd equal_energy_variance(const BeamStudy& study, int excited) {
+  const Eigen::Index modes = study.modal.frequencies.size();
+  Eigen::VectorXd variance = Eigen::VectorXd::Zero(2 * modes);
+  for (Eigen::Index i = 0; i < std::min<Eigen::Index>(excited, modes); ++i)
+    variance(i) = 1.0 / (excited * study.modal.frequencies(i) * study.modal.frequencies(i));
+  return variance;
+}
+
+// The LQR's nodal gains truncated to `half_width` node spacings (as band_tradeoff does), in
+// modal coordinates.
+Eigen::MatrixXd banded_gain(const BeamStudy& study, const Eigen::MatrixXd& modal_gain,
+                            int half_width) {
+  const NodalGains nodal = nodal_gains(modal_gain, study.modal, study.model.mass());
+  const Eigen::VectorXd rows = input_node_positions(study);
+  const Eigen::VectorXd columns = free_dof_node_positions(study.model);
+  const analysis::GainLocality displacement(nodal.displacement, rows, columns);
+  const analysis::GainLocality velocity(nodal.velocity, rows, columns);
+  return modal_gain_from_nodal({displacement.banded(half_width), velocity.banded(half_width)},
+                               study.modal);
 }
 
 }  // namespace
@@ -76,8 +117,13 @@ std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec) {
         for (const double w : spec.band_widths)
           nodes.push_back(static_cast<int>(std::lround(w * width / h)));
         const std::vector<BandedGainResult> banded = band_tradeoff(field, lqr.gain, p.J_lqr, nodes);
+        const Eigen::VectorXd variance = equal_energy_variance(field, spec.law.excited_modes);
+        p.J_lqr_equal_energy = lqr.P.diagonal().dot(variance);
         for (std::size_t j = 0; j < banded.size(); ++j) {
           CoupledBand band;
+          band.cost_ratio_equal_energy =
+              covariance_cost(problem, banded_gain(field, lqr.gain, nodes[j]), variance) /
+              p.J_lqr_equal_energy;
           band.widths = spec.band_widths[j];
           band.half_width_nodes = nodes[j];
           band.half_width_m = nodes[j] * h;
@@ -102,6 +148,16 @@ std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec) {
         p.node_local_cost_ratio = search.best_cost / p.J_lqr;
         p.node_local_max_real =
             controller_performance(np, search.best_scale * base).closed_loop_max_real;
+        // Its own best d for the covariance: Brent on log s within a decade of the x0 optimum,
+        // to 2^-20 relative in s (the cost is flat at its minimum: J'' (ds)^2 ~ 1e-12 J).
+        const Eigen::VectorXd nodal_variance = equal_energy_variance(nodal, spec.law.excited_modes);
+        std::uintmax_t iterations = 100;
+        const auto [log_scale, trace] = boost::math::tools::brent_find_minima(
+            [&](double t) { return covariance_cost(np, std::exp(t) * base, nodal_variance); },
+            std::log(search.best_scale) - std::log(10.0),
+            std::log(search.best_scale) + std::log(10.0), 20, iterations);
+        p.node_local_damping_equal_energy = std::exp(log_scale) * reference;
+        p.node_local_cost_ratio_equal_energy = trace / p.J_lqr_equal_energy;
         points.push_back(std::move(p));
       }
     }

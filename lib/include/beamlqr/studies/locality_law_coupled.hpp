@@ -36,8 +36,9 @@ struct CoupledBand {
   double half_width_m = 0.0;  ///< s, m (a whole number of node spacings)
   int half_width_nodes = 0;
   bool stabilizing = false;
-  double cost_ratio = 0.0;            ///< J / J* (+inf if unstable)
-  double closed_loop_max_real = 0.0;  ///< 1/s
+  double cost_ratio = 0.0;               ///< J / J* (+inf if unstable)
+  double cost_ratio_equal_energy = 0.0;  ///< trace(S X0) / trace(P X0), the sweep's covariance
+  double closed_loop_max_real = 0.0;     ///< 1/s
 };
 
 struct CoupledLawPoint {
@@ -53,6 +54,11 @@ struct CoupledLawPoint {
   double node_local_damping = 0.0;  ///< best d of f = -d diag(M) q', 1/s
   double node_local_cost_ratio = 0.0;
   double node_local_max_real = 0.0;  ///< 1/s
+  /// The same over the equal-energy covariance X0 of the sweep (X_i = 1 / (m omega_i^2) on
+  /// the first m modal displacements): trace(P X0) and the node-local law at its own best d.
+  double J_lqr_equal_energy = 0.0;
+  double node_local_damping_equal_energy = 0.0;
+  double node_local_cost_ratio_equal_energy = 0.0;
   std::vector<CoupledBand> bands;
 };
 
