@@ -220,9 +220,10 @@ void LocalityLawSpec::validate() const {
     const double lambda = locality_numbers[j];
     require(std::isfinite(lambda) && lambda > 0.0,
             "LocalityLawSpec: Lambda must be finite and > 0, got " + number(lambda));
-    require(j == 0 || lambda > locality_numbers[j - 1],
-            "LocalityLawSpec: Lambda must be strictly ascending, got " +
-                number(locality_numbers[j - 1]) + " then " + number(lambda));
+    if (j > 0)  // the message names the previous Lambda: only where there is one
+      require(lambda > locality_numbers[j - 1],
+              "LocalityLawSpec: Lambda must be strictly ascending, got " +
+                  number(locality_numbers[j - 1]) + " then " + number(lambda));
   }
   for (const DampingModel& model : damping_models) model.validate();
   require(std::isfinite(displacement_weight) && std::isfinite(velocity_weight) &&
