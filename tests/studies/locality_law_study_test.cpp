@@ -169,6 +169,15 @@ TEST_CASE("the sweep refuses bad specs, naming the problem", "[locality_law_stud
   spec.beam.damping_ratio = 0.0;
   spec.thresholds = {0.0};
   CHECK_THROWS_WITH(spec.validate(), Catch::Contains("threshold"));
+  // Weights at the ends of the double range: refused with the weight named, never a result.
+  spec.thresholds = {0.01};
+  spec.locality_numbers = {1.0, 10.0};
+  spec.displacement_weight = 1e-300;
+  CHECK_THROWS_WITH(spec.validate(), Catch::Contains("control weight c = a T^4 / Lambda^8"));
+  spec.displacement_weight = 1e300;
+  spec.costs = {fem::FieldCost::Energy};
+  spec.damping_models = {DampingModel::none()};
+  CHECK_THROWS_WITH(studies::run_locality_law(spec), Catch::Contains("overflows"));
 }
 
 TEST_CASE("a study's damping model sets each mode's damping", "[locality_law_study]") {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "beamlqr/analysis/gain_locality.hpp"
@@ -68,6 +69,13 @@ Eigen::MatrixXd banded_gain(const BeamStudy& study, const Eigen::MatrixXd& modal
                                study.modal);
 }
 
+std::string exact(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
 }  // namespace
 
 void CoupledLawSpec::validate() const {
@@ -79,7 +87,7 @@ void CoupledLawSpec::validate() const {
   require(!band_widths.empty(), "run_coupled_law: no band widths");
   for (const double w : band_widths)
     require(std::isfinite(w) && w > 0.0,
-            "run_coupled_law: a band width must be finite and > 0, got " + std::to_string(w));
+            "run_coupled_law: a band width must be finite and > 0, got " + exact(w));
   require(damping_grid_points >= 3, "run_coupled_law: damping_grid_points must be >= 3, got " +
                                         std::to_string(damping_grid_points));
 }

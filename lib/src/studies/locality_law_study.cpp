@@ -246,6 +246,16 @@ void LocalityLawSpec::validate() const {
         " elements (its refined mesh) > max_elements = " + std::to_string(max_elements) +
         "; the largest Lambda this limit resolves is about " + number(largest));
   }
+  // c = a T^4 / Lambda^8 (and c / T^4 on the normalised beam) over the whole sweep: a weight
+  // that underflows or overflows is refused here, naming it, not deep in a closed form.
+  const double T = normalised_time_unit(beam);
+  for (const double lambda : {locality_numbers.front(), locality_numbers.back()}) {
+    const double c = control_weight_at(*this, lambda);
+    require(std::isnormal(c) && std::isnormal(c / std::pow(T, 4.0)),
+            "LocalityLawSpec: the control weight c = a T^4 / Lambda^8 = " + number(c) +
+                " at Lambda = " + number(lambda) + " (a = " + number(displacement_weight) +
+                ") is not a normal positive double: choose a or Lambda within range");
+  }
   for (const double t : thresholds)
     require(std::isfinite(t) && t > 0.0,
             "LocalityLawSpec: a threshold must be finite and > 0, got " + number(t));
@@ -286,6 +296,10 @@ analytic::DecoupledModes fem_law_modes(const LocalityLawSpec& spec,
   modes.displacement_weight = cost == fem::FieldCost::L2
                                   ? Eigen::VectorXd::Constant(n, spec.displacement_weight)
                                   : Eigen::VectorXd(spec.displacement_weight * modes.stiffness);
+  require(modes.displacement_weight.allFinite(),
+          "fem_law_modes: the energy weight a omega_i^2 overflows (a = " +
+              number(spec.displacement_weight) + ", omega_max = " + number(frequencies.maxCoeff()) +
+              " rad/s)");
   modes.velocity_weight = spec.velocity_weight;
   modes.control_weight = control_weight;
   modes.initial_variance = Eigen::VectorXd::Zero(n);
