@@ -43,10 +43,7 @@ DecayRateCalibration calibrate_decay_rate(const DecayRateCalibrationSpec& spec) 
   fem::BeamParameters beam = law.beam;
   beam.elements = spec.elements;
   const Eigen::VectorXd frequencies = fem::compute_modal_model(fem::BeamModel(beam)).frequencies;
-  const double T = normalised_time_unit(law.beam);
-  const auto weight_at = [&](double lambda) {
-    return law.displacement_weight * std::pow(T, 4.0) / std::pow(lambda, 8.0);
-  };
+  const auto weight_at = [&](double lambda) { return locality_law_control_weight(law, lambda); };
   const auto rate_at = [&](double lambda) {
     return analytic::optimal_decay_rate(fem_law_modes(law, frequencies, spec.cost, spec.damping,
                                                       analytic::InitialStates::EqualAmplitude,

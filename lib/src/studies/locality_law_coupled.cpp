@@ -94,7 +94,6 @@ void CoupledLawSpec::validate() const {
 
 std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec) {
   spec.validate();
-  const double T = normalised_time_unit(spec.law.beam);
   std::vector<CoupledLawPoint> points;
   for (const fem::FieldCost cost : spec.costs) {
     for (const DampingModel& damping : spec.damping_models) {
@@ -104,7 +103,7 @@ std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec) {
         p.damping = damping;
         p.locality_number = lambda;
         p.elements = locality_law_elements(spec.law, lambda);
-        const double c = spec.law.displacement_weight * std::pow(T, 4.0) / std::pow(lambda, 8.0);
+        const double c = locality_law_control_weight(spec.law, lambda);
 
         // The control field: its LQR, checked against the decoupled closed forms, and bands.
         const BeamStudy field =

@@ -56,12 +56,6 @@ double excess(const LawEvaluation& e, UniformLawKind law) {
   return law == UniformLawKind::Damping ? e.damping_excess() : e.stiffness_damping_excess();
 }
 
-double control_weight_at(const LocalityLawSpec& spec, double lambda) {
-  // Lambda^8 = (a / c) T^4, T = L^2 sqrt(rho A / EI).
-  const double T = normalised_time_unit(spec.beam);
-  return spec.displacement_weight * std::pow(T, 4.0) / std::pow(lambda, 8.0);
-}
-
 // Crossings of excess(Lambda) = threshold over the grid: the window [lower, upper] (see
 // LocalityThreshold), each located between grid points j, j+1 by `locate`.
 std::pair<double, double> window(const std::vector<double>& lambdas,
@@ -140,10 +134,10 @@ MatchedLaw matched_law(const LocalityLawSpec& spec, fem::FieldCost cost,
           calibration_spec.min_locality_number *
           std::pow(calibration_spec.max_locality_number / calibration_spec.min_locality_number,
                    j / 128.0);
-      best = std::max(
-          best, analytic::optimal_decay_rate(fem_law_modes(spec, frequencies, cost, damping,
-                                                           analytic::InitialStates::EqualAmplitude,
-                                                           control_weight_at(spec, lambda))));
+      best = std::max(best,
+                      analytic::optimal_decay_rate(fem_law_modes(
+                          spec, frequencies, cost, damping, analytic::InitialStates::EqualAmplitude,
+                          locality_law_control_weight(spec, lambda))));
     }
     m.best_decay_rate = best;
     for (double* field : {&m.control_weight, &m.locality_number, &m.optimal_decay_rate,
@@ -201,6 +195,12 @@ std::vector<DampingModel> default_law_damping_models(const fem::BeamParameters& 
           DampingModel::kelvin_voigt(2.0 * kZeta / omega1), DampingModel::rayleigh(alpha, beta)};
 }
 
+double locality_law_control_weight(const LocalityLawSpec& spec, double lambda) {
+  // Lambda^8 = (a / c) T^4, T = L^2 sqrt(rho A / EI).
+  const double T = normalised_time_unit(spec.beam);
+  return spec.displacement_weight * std::pow(T, 4.0) / std::pow(lambda, 8.0);
+}
+
 int locality_law_elements(const LocalityLawSpec& spec, double lambda) {
   const double needed = std::ceil(spec.elements_per_width * lambda / kWidthTimesLambda);
   const double rounded = 10.0 * std::ceil(needed / 10.0);
@@ -250,7 +250,7 @@ void LocalityLawSpec::validate() const {
   // that underflows or overflows is refused here, naming it, not deep in a closed form.
   const double T = normalised_time_unit(beam);
   for (const double lambda : {locality_numbers.front(), locality_numbers.back()}) {
-    const double c = control_weight_at(*this, lambda);
+    const double c = locality_law_control_weight(*this, lambda);
     require(std::isnormal(c) && std::isnormal(c / std::pow(T, 4.0)),
             "LocalityLawSpec: the control weight c = a T^4 / Lambda^8 = " + number(c) +
                 " at Lambda = " + number(lambda) + " (a = " + number(displacement_weight) +
@@ -341,7 +341,7 @@ LocalityLawResult run_locality_law(const LocalityLawSpec& spec) {
           p.damping = damping;
           p.initial_states = states;
           p.locality_number = lambda;
-          p.control_weight = control_weight_at(spec, lambda);
+          p.control_weight = locality_law_control_weight(spec, lambda);
           p.energy_locality_number =
               std::pow(spec.displacement_weight / p.control_weight, 0.25) * std::sqrt(T);
           p.width_m = kWidthTimesLambda * spec.beam.length / lambda;
@@ -383,12 +383,12 @@ LocalityLawResult run_locality_law(const LocalityLawSpec& spec) {
           }
           const auto analytic_at = [&](double lambda) {
             const analytic::NormalisedLawProblem problem = normalised_law_problem(
-                spec, cost, damping, states, control_weight_at(spec, lambda));
+                spec, cost, damping, states, locality_law_control_weight(spec, lambda));
             return excess(evaluate(analytic::clamped_beam_modes(problem, spec.excited_modes)), law);
           };
           const auto infinite_at = [&](double lambda) {
             const analytic::NormalisedLawProblem problem = normalised_law_problem(
-                spec, cost, damping, states, control_weight_at(spec, lambda));
+                spec, cost, damping, states, locality_law_control_weight(spec, lambda));
             return excess(evaluate(analytic::infinite_beam_modes(problem)), law);
           };
           for (const double t : spec.thresholds) {

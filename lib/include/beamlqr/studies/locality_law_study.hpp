@@ -169,6 +169,9 @@ struct LocalityLawResult {
 /// 3.27)), rounded up to a multiple of 10.
 [[nodiscard]] int locality_law_elements(const LocalityLawSpec& spec, double lambda);
 
+/// The control weight at Lambda, c = a T^4 / Lambda^8 (SI; Lambda^8 = (a / c) T^4).
+[[nodiscard]] double locality_law_control_weight(const LocalityLawSpec& spec, double lambda);
+
 /// The time unit T = L^2 sqrt(rho A / EI) of the normalised beam, s.
 [[nodiscard]] double normalised_time_unit(const fem::BeamParameters& beam);
 
