@@ -7,7 +7,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "analytic_options.hpp"
 #include "array_arguments.hpp"
@@ -17,6 +21,7 @@
 #include "beamlqr/analytic/modal_riccati_gains.hpp"
 #include "beamlqr/analytic/modes.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "bindings.hpp"
 #include "option_names.hpp"
 
@@ -37,12 +42,35 @@ py::object elementwise(const Function& f, py::object x, const char* name) {
   return py::vectorize(f)(ForcedArray(real_array_argument(x, name)));
 }
 
-// f(x, y) with NumPy broadcasting of the checked arrays.
+// Entries of the broadcast of shapes `a` and `b` (NumPy's rule: aligned from the last axis,
+// an extent of 1 stretches); incompatible shapes count as `a` (vectorize refuses them).
+std::int64_t broadcast_entries(const py::array& a, const py::array& b) {
+  const py::ssize_t ndim = std::max(a.ndim(), b.ndim());
+  std::int64_t entries = 1;
+  for (py::ssize_t axis = 1; axis <= ndim; ++axis) {
+    const py::ssize_t from_a = axis <= a.ndim() ? a.shape(a.ndim() - axis) : 1;
+    const py::ssize_t from_b = axis <= b.ndim() ? b.shape(b.ndim() - axis) : 1;
+    if (from_a != from_b && from_a != 1 && from_b != 1) return a.size();
+    const std::int64_t extent = from_a == 1 ? from_b : from_a;
+    if (extent != 0 && entries > std::numeric_limits<std::int64_t>::max() / extent)
+      return std::numeric_limits<std::int64_t>::max();
+    entries *= extent;
+  }
+  return entries;
+}
+
+// f(x, y) with NumPy broadcasting of the checked arrays; the broadcast result is checked too,
+// since two small arguments can broadcast to a huge one.
 template <class Function>
 py::object elementwise(const Function& f, py::object x, const char* x_name, py::object y,
                        const char* y_name) {
-  return py::vectorize(f)(ForcedArray(real_array_argument(x, x_name)),
-                          ForcedArray(real_array_argument(y, y_name)));
+  const ForcedArray xs(real_array_argument(x, x_name));
+  const ForcedArray ys(real_array_argument(y, y_name));
+  const std::int64_t entries = broadcast_entries(xs, ys);
+  require_allocation(std::string(x_name) + " and " + y_name + ": a broadcast result of " +
+                         std::to_string(entries) + " float64 entries",
+                     ByteCount::doubles(entries));
+  return py::vectorize(f)(xs, ys);
 }
 
 ModeNormalization mode_normalization(const std::string& name) {
@@ -96,6 +124,10 @@ void bind_analytic(py::module_& module) {
   module.def(
       "clamped_clamped_roots",
       [](int count) {
+        // The roots, and the NumPy array they are copied into.
+        require_allocation(
+            "clamped_clamped_roots: " + std::to_string(count) + " roots and their NumPy copy",
+            ByteCount::doubles(std::max(count, 0)) * 2);
         const std::vector<double> roots = analytic::clamped_clamped_roots(count);
         return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
             roots.data(), static_cast<Eigen::Index>(roots.size())));
@@ -224,6 +256,15 @@ void bind_analytic(py::module_& module) {
       [](const std::string& kernel, py::object x, py::object xi, int ntr, const std::string& cost,
          double control_weight) {
         const Eigen::VectorXd rows = points_argument(x, "x"), columns = points_argument(xi, "xi");
+        // Alive together: both mode tables, the kernel and the product's temporary (row
+        // table times the weights), checked before the first table exists.
+        const std::int64_t modes = std::max(ntr, 0);
+        require_allocation("feedback_kernel: a " + std::to_string(rows.size()) + " x " +
+                               std::to_string(columns.size()) + " kernel from " +
+                               std::to_string(modes) + " modes (two mode tables and the kernel)",
+                           ByteCount::dense_matrix(rows.size(), modes) * 2 +
+                               ByteCount::dense_matrix(columns.size(), modes) +
+                               ByteCount::dense_matrix(rows.size(), columns.size()));
         const analytic::ModalKernelWeights weights = analytic::feedback_kernel_weights(
             parse_feedback_kernel(kernel), ntr, parse_cost_weighting(cost),
             ModeNormalization::UnitL2, control_weight);

@@ -5,6 +5,8 @@
 #include <string>
 #include <type_traits>
 
+#include "beamlqr/core/allocation_budget.hpp"
+
 namespace py = pybind11;
 
 namespace beamlqr::python {
@@ -26,11 +28,43 @@ std::string shape_text(const py::array& array) {
   throw py::type_error(std::string(name) + " must be a real (float or integer) array, got " + what);
 }
 
+constexpr int kConverted = py::array::c_style | py::array::forcecast;
+
+// The C-contiguous copy of `array` as T (a view when it is one already). numpy's own failure
+// to allocate it becomes a MemoryError naming the argument; pybind11's ensure() would drop it
+// and leave a null array ("cannot create a pybind11::array_t from a nullptr").
+template <class T>
+py::array_t<T, kConverted> converted(const py::array& array, const char* name) {
+  try {
+    return py::array_t<T, kConverted>(array);
+  } catch (py::error_already_set& error) {
+    if (!error.matches(PyExc_MemoryError)) throw;
+    const std::string message = std::string(name) + ": an array of shape " + shape_text(array) +
+                                " could not be copied (" + error.what() + ")";
+    PyErr_SetString(PyExc_MemoryError, message.c_str());
+    throw py::error_already_set();
+  }
+}
+
+// Refuses, before anything is copied, `copies` float64 arrays the size of `array`.
+void require_copies(const py::array& array, const char* name, std::int64_t copies) {
+  if (copies == 0) return;
+  require_allocation(std::string(name) + ": an array of shape " + shape_text(array) + ", " +
+                         std::to_string(array.size()) + " entries, as " + std::to_string(copies) +
+                         " float64 cop" + (copies == 1 ? "y" : "ies"),
+                     ByteCount::doubles(array.size()) * static_cast<std::uint64_t>(copies));
+}
+
+// Whether numpy must copy `array` to make it C-contiguous T (no copy: a view).
+template <class T>
+std::int64_t conversion_copies(const py::array& array) {
+  return py::isinstance<py::array_t<T, py::array::c_style>>(array) ? 0 : 1;
+}
+
 // Checks that every integer is exactly a double, then converts.
 template <class Integer>
 py::array_t<double> exact_integer_conversion(const py::array& array, const char* name) {
-  const auto integers =
-      py::array_t<Integer, py::array::c_style | py::array::forcecast>::ensure(array);
+  const auto integers = converted<Integer>(array, name);
   const Integer* data = integers.data();
   for (py::ssize_t i = 0; i < integers.size(); ++i) {
     // Compared as integers: converted first, 2^53 + 1 would round to 2^53 and pass.
@@ -44,11 +78,12 @@ py::array_t<double> exact_integer_conversion(const py::array& array, const char*
                             ", which is not exactly a double (|value| > 2^53)");
     }
   }
-  return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(integers);
+  return converted<double>(integers, name);
 }
 
-// The float64, C-contiguous copy or view of `value`, with the dtype rules of the header.
-py::array_t<double> as_float64(py::handle value, const char* name) {
+// The float64, C-contiguous copy or view of `value`, with the dtype rules of the header, after
+// checking that its conversion and `copies` more float64 copies of it fit the allocation limit.
+py::array_t<double> as_float64(py::handle value, const char* name, std::int64_t copies) {
   if (value.is_none()) refuse_type(name, "None");
   py::array array;
   try {
@@ -67,10 +102,13 @@ py::array_t<double> as_float64(py::handle value, const char* name) {
       if (dtype.itemsize() > 8) {
         refuse_type(name, dtype_name + " (extended precision would be rounded to double)");
       }
-      return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+      require_copies(array, name, conversion_copies<double>(array) + copies);
+      return converted<double>(array, name);
     case 'i':
+      require_copies(array, name, conversion_copies<std::int64_t>(array) + 1 + copies);
       return exact_integer_conversion<std::int64_t>(array, name);
     case 'u':
+      require_copies(array, name, conversion_copies<std::uint64_t>(array) + 1 + copies);
       return exact_integer_conversion<std::uint64_t>(array, name);
     case 'c':
       refuse_type(name, dtype_name + " (the imaginary part would be dropped)");
@@ -107,14 +145,14 @@ void require_extent(const py::array& array, const char* name, py::ssize_t axis, 
 }  // namespace
 
 py::array_t<double> real_array_argument(py::handle value, const char* name) {
-  py::array_t<double> array = as_float64(value, name);
+  py::array_t<double> array = as_float64(value, name, 1);  // and the result of its shape
   require_finite(array, name);
   return array;
 }
 
 Eigen::MatrixXd matrix_argument(py::handle value, const char* name, Eigen::Index rows,
                                 Eigen::Index cols) {
-  const py::array_t<double> array = as_float64(value, name);
+  const py::array_t<double> array = as_float64(value, name, 1);  // and the Eigen copy
   require_ndim(array, name, 2);
   require_extent(array, name, 0, rows, "rows");
   require_extent(array, name, 1, cols, "columns");
@@ -124,7 +162,7 @@ Eigen::MatrixXd matrix_argument(py::handle value, const char* name, Eigen::Index
 }
 
 Eigen::VectorXd vector_argument(py::handle value, const char* name, Eigen::Index size) {
-  const py::array_t<double> array = as_float64(value, name);
+  const py::array_t<double> array = as_float64(value, name, 1);  // and the Eigen copy
   require_ndim(array, name, 1);
   require_extent(array, name, 0, size, "entries");
   require_finite(array, name);

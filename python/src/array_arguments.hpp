@@ -8,7 +8,10 @@
 // TypeError naming the argument: None, complex (dropping the imaginary part would change the
 // answer), bool, object, string and extended-precision (float128) arrays. Refused with a
 // ValueError naming the argument: a wrong number of dimensions or shape, and NaN or infinite
-// entries.
+// entries. Refused with beamlqr.AllocationError (a MemoryError and a ValueError) naming the
+// argument and its shape, before numpy or Eigen allocates: an array whose float64 copies
+// exceed beamlqr::allocation_limit(); a copy numpy itself cannot allocate is a MemoryError
+// naming the argument.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -19,6 +22,8 @@ namespace beamlqr::python {
 
 /// A 2-D real matrix argument `name` (exact sizes when rows or cols >= 0).
 /// @throws pybind11::type_error or pybind11::value_error naming `name`.
+/// @throws beamlqr::AllocationError naming `name` if numpy's float64 conversion (none for a
+///         C-contiguous float64 array) and the Eigen copy exceed the allocation limit.
 [[nodiscard]] Eigen::MatrixXd matrix_argument(pybind11::handle value, const char* name,
                                               Eigen::Index rows = -1, Eigen::Index cols = -1);
 
@@ -27,7 +32,8 @@ namespace beamlqr::python {
                                               Eigen::Index size = -1);
 
 /// A real array of any shape (a Python scalar becomes a 0-d array), as a C-contiguous float64
-/// array with finite entries, for the element-wise functions.
+/// array with finite entries, for the element-wise functions: the allocation check counts the
+/// conversion and one result of the same shape.
 [[nodiscard]] pybind11::array_t<double> real_array_argument(pybind11::handle value,
                                                             const char* name);
 

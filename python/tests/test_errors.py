@@ -1,7 +1,13 @@
 """The error mapping and the bad-input table: std::invalid_argument -> ValueError with the
 library's message, beamlqr::NumericalError -> beamlqr.NumericalError (an ArithmeticError),
-and every malformed array a ValueError or TypeError naming the argument, never a crash or a
+beamlqr::AllocationError -> beamlqr.AllocationError (a MemoryError and a ValueError), and
+every malformed array a ValueError or TypeError naming the argument, never a crash or a
 conversion that changes the answer."""
+import os
+import pathlib
+import subprocess
+import sys
+import textwrap
 import unittest
 
 import numpy as np
@@ -157,6 +163,115 @@ class ErrorMappingTest(unittest.TestCase):
         # lambda_1 + lambda_2 = 0 for A = diag(1, -1).
         with self.assertRaises(beamlqr.NumericalError):
             beamlqr.solve_lyapunov(np.diag([1.0, -1.0]), np.eye(2))
+
+
+GIB = 1 << 30
+
+
+class AllocationLimitTest(unittest.TestCase):
+    """Requests above the allocation limit are refused before anything is allocated, naming
+    the request or argument, its size, the estimate and the limit. The limit is set to 16 GiB
+    so that every refusal below holds on any machine; none of them allocates."""
+
+    def setUp(self):
+        beamlqr.set_allocation_limit(16 * GIB)
+        self.addCleanup(beamlqr.set_allocation_limit, None)
+
+    def test_the_error_is_a_memory_error_and_a_value_error(self):
+        self.assertTrue(issubclass(beamlqr.AllocationError, MemoryError))
+        self.assertTrue(issubclass(beamlqr.AllocationError, ValueError))
+
+    def test_the_limit_is_read_set_and_reset(self):
+        self.assertEqual(beamlqr.allocation_limit(), 16 * GIB)
+        beamlqr.set_allocation_limit(None)
+        self.assertGreater(beamlqr.allocation_limit(), 0)
+        self.assertLessEqual(beamlqr.allocation_limit(),
+                             os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+        with self.assertRaisesRegex(ValueError, "must be > 0"):
+            beamlqr.set_allocation_limit(0)
+        with self.assertRaises(TypeError):
+            beamlqr.set_allocation_limit(-1)
+
+    def test_a_numpy_argument_too_large_to_copy_names_the_argument(self):
+        # A broadcast view: 10^10 entries in no memory. Its float64 copy and the Eigen copy
+        # would take 2 x 8e10 bytes = 149 GiB.
+        huge = np.broadcast_to(np.float32(1.0), (100000, 100000))
+        base = problem()
+        for name in base:
+            with self.subTest(argument=name):
+                with self.assertRaises(beamlqr.AllocationError) as caught:
+                    beamlqr.solve_care(**dict(base, **{name: huge}))
+                message = str(caught.exception)
+                self.assertRegex(message, rf"^{name}: an array of shape \(100000, 100000\), "
+                                          r"10000000000 entries, as 2 float64 copies")
+                self.assertIn("estimated 149 GiB", message)
+                self.assertIn("limit of 16 GiB", message)
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^k: an array of shape \(100000, 100000\)"):
+            beamlqr.clamped_clamped_sigma(np.broadcast_to(5.0, (100000, 100000)))
+        # Two small arguments whose broadcast result would be 74.5 GiB.
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^x and xi: a broadcast result of 10000000000 float64 "
+                                    r"entries: needs an estimated 74.5 GiB"):
+            beamlqr.clamped_clamped_green_function(np.zeros((100000, 1)), np.zeros((1, 100000)))
+
+    def test_a_copy_numpy_cannot_allocate_is_a_memory_error_naming_the_argument(self):
+        # Under a 3 GiB address-space limit, with the allocation limit raised past it, numpy's
+        # own 11.9 GiB allocation fails: the MemoryError names the argument, not a null array.
+        script = textwrap.dedent("""
+            import resource
+            import numpy as np
+            import beamlqr
+            resource.setrlimit(resource.RLIMIT_AS, (3 << 30, resource.RLIM_INFINITY))
+            beamlqr.set_allocation_limit(1 << 62)
+            try:
+                beamlqr.solve_care(np.broadcast_to(np.float32(1), (40000, 40000)),
+                                   np.ones((40000, 1)), np.eye(2), np.eye(1))
+            except MemoryError as error:
+                print(type(error).__name__, error)
+            """)
+        environment = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+        run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                             env=environment, cwd=pathlib.Path(__file__).parent, check=False)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertRegex(run.stdout, r"^MemoryError A: an array of shape \(40000, 40000\) could "
+                                     r"not be copied \(MemoryError: Unable to allocate")
+
+    def test_analytic_tables(self):
+        with self.assertRaises(beamlqr.AllocationError) as caught:
+            beamlqr.clamped_clamped_mode_table(np.linspace(0.0, 1.0, 100001), 100000)
+        self.assertRegex(str(caught.exception),
+                         r"^clamped_clamped_mode_table: 100001 points x 100000 modes .*"
+                         r"estimated 74.5 GiB .* limit of 16 GiB")
+        # Each table alone would fit (8 GB); both tables, the kernel and the product's
+        # temporary (41 GiB) do not, and are refused before the first table is computed.
+        points = np.linspace(0.0, 1.0, 50001)
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^feedback_kernel: a 50001 x 50001 kernel from 20000 modes"):
+            beamlqr.feedback_kernel("position", points, points, 20000)
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^clamped_clamped_roots: 2147483647 roots .* 32 GiB"):
+            beamlqr.clamped_clamped_roots(2**31 - 1)
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^feedback_kernel_weights: 2147483647 modes .* 48 GiB"):
+            beamlqr.feedback_kernel_weights("paper", 2**31 - 1)
+
+    def test_finite_element_models(self):
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^BeamModel: 16777216 elements .* estimated 22.3 GiB"):
+            beamlqr.BeamModel(beamlqr.BeamParameters(elements=2**24))
+        model = beamlqr.BeamModel(beamlqr.BeamParameters(elements=100000))
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^compute_modal_model: 199998 modes of 199998 DOFs "
+                                    r"\(100000 elements.* estimated 1490 GiB"):
+            beamlqr.compute_modal_model(model)
+
+    def test_studies(self):
+        spec = beamlqr.KernelStudySpec(grid_points=100001, truncation_orders=[100000])
+        with self.assertRaisesRegex(beamlqr.AllocationError,
+                                    r"^KernelStudySpec: the mode tables of grid_points x max "
+                                    r"truncation_orders = 100001 x 100000"):
+            beamlqr.run_kernel_study(spec)
 
 
 if __name__ == "__main__":

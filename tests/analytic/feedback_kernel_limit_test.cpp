@@ -5,10 +5,12 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "beamlqr/analytic/modal_riccati_gains.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 
 using namespace beamlqr::analytic;
 
@@ -109,4 +111,16 @@ TEST_CASE("feedback_kernel_limit rejects what it cannot evaluate", "[analytic]")
   CHECK_THROWS_WITH(
       feedback_kernel_limit(FeedbackKernel::Position, CostWeighting::State, 1.0, 0.5, points, 0),
       Catch::Contains("ntr must be >= 1"));
+}
+
+TEST_CASE("feedback_kernel_limit refuses a mode table above the allocation limit", "[analytic]") {
+  // 100001 points x 10^6 modes: 745 GiB of mode table, refused before the weights exist.
+  const beamlqr::ScopedAllocationLimit machine(std::uint64_t{16} << 30);
+  CHECK_THROWS_AS(feedback_kernel_limit(FeedbackKernel::Position, CostWeighting::State, 1.0, 0.5,
+                                        grid(100'001), 1'000'000),
+                  beamlqr::AllocationError);
+  CHECK_THROWS_WITH(feedback_kernel_limit(FeedbackKernel::Position, CostWeighting::State, 1.0, 0.5,
+                                          grid(100'001), 1'000'000),
+                    Catch::Contains("feedback_kernel_limit: 100001 points x 1000000 modes") &&
+                        Catch::Contains("estimated 745 GiB") && Catch::Contains("limit of 16 GiB"));
 }

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,7 @@
 #include "beamlqr/analytic/modal_riccati_gains.hpp"
 #include "beamlqr/analytic/modes.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 
 namespace {
 using beamlqr::analytic::clamped_clamped_green_function;
@@ -258,4 +260,32 @@ TEST_CASE("kernel functions reject bad sizes and points", "[analytic][kernel]") 
   CHECK(std::string(beamlqr::analytic::to_string(FeedbackKernel::Green)) == "green");
   CHECK(std::string(beamlqr::analytic::to_string(FeedbackKernel::Paper)) == "paper");
   CHECK(std::string(beamlqr::analytic::to_string(FeedbackKernel::Velocity)) == "velocity");
+}
+
+TEST_CASE("kernel tables above the allocation limit are refused before they exist",
+          "[analytic][kernel]") {
+  // Against a 16 GiB machine: each request is estimated from its shape, as doubles, and
+  // refused before its first entry is computed (none of these could be computed in a test).
+  constexpr std::uint64_t kGib = std::uint64_t{1} << 30;
+  const beamlqr::ScopedAllocationLimit machine(16 * kGib);
+  using beamlqr::AllocationError;
+  using Catch::Matchers::Contains;
+  // 100001 points x 100000 modes: 8e10 bytes, 74.5 GiB.
+  const Eigen::VectorXd points = Eigen::VectorXd::LinSpaced(100'001, 0.0, 1.0);
+  CHECK_THROWS_AS(clamped_clamped_mode_table(points, 100'000), AllocationError);
+  CHECK_THROWS_WITH(clamped_clamped_mode_table(points, 100'000),
+                    Contains("clamped_clamped_mode_table: 100001 points x 100000 modes") &&
+                        Contains("estimated 74.5 GiB") && Contains("limit of 16 GiB"));
+  // 3 x (2^31 - 1) doubles: 48 GiB.
+  CHECK_THROWS_WITH(
+      feedback_kernel_weights(FeedbackKernel::Velocity, std::numeric_limits<int>::max()),
+      Contains("feedback_kernel_weights: 2147483647 modes") && Contains("estimated 48 GiB"));
+  // A 100001 x 100001 kernel from one mode: the tables are small, the product is not.
+  const Eigen::MatrixXd one_mode = clamped_clamped_mode_table(points, 1);
+  CHECK_THROWS_WITH(modal_kernel_matrix(one_mode, one_mode, Eigen::VectorXd::Ones(1)),
+                    Contains("modal_kernel_matrix: a 100001 x 100001 kernel from 1 modes") &&
+                        Contains("estimated 74.5 GiB"));
+  // Within the limit, the same functions run: the check refuses only what exceeds it.
+  CHECK(modal_kernel_matrix(one_mode.topRows(3), one_mode, Eigen::VectorXd::Ones(1)).cols() ==
+        100'001);
 }

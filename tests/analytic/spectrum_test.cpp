@@ -10,10 +10,12 @@
 #include <boost/math/constants/constants.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
 #include "analytic/reference_roots.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 
 namespace {
 using beamlqr::analytic::clamped_clamped_root;
@@ -91,4 +93,15 @@ TEST_CASE("bad spectrum arguments are rejected with a message", "[analytic][spec
   CHECK_THROWS_AS(clamped_clamped_sigma(0.5), std::invalid_argument);
   CHECK_THROWS_AS(clamped_clamped_sigma(std::numeric_limits<double>::quiet_NaN()),
                   std::invalid_argument);
+}
+
+TEST_CASE("clamped_clamped_roots refuses a count above the allocation limit",
+          "[analytic][spectrum]") {
+  // 2^31 - 1 roots are 16 GiB of doubles: refused against a 1 GiB limit before any root.
+  const beamlqr::ScopedAllocationLimit limit(std::uint64_t{1} << 30);
+  CHECK_THROWS_AS(clamped_clamped_roots(std::numeric_limits<int>::max()), beamlqr::AllocationError);
+  CHECK_THROWS_WITH(clamped_clamped_roots(std::numeric_limits<int>::max()),
+                    Catch::Contains("clamped_clamped_roots: 2147483647 roots") &&
+                        Catch::Contains("estimated 16 GiB") && Catch::Contains("limit of 1 GiB"));
+  CHECK(clamped_clamped_roots(3).size() == 3);
 }

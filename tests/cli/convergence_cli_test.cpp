@@ -68,8 +68,9 @@ TEST_CASE("beamlqr convergence refuses a run above the memory limit with the est
   const CommandResult result =
       run_beamlqr("convergence --elements 10,3000 --max-memory 0.5 --out '" + dir.string() + "'");
   CHECK(result.status == 2);
-  CHECK(result.err.find("needs about") != std::string::npos);
-  CHECK(result.err.find("MiB") != std::string::npos);
+  CHECK(result.err.find("3000 elements") != std::string::npos);
+  CHECK(result.err.find("needs an estimated") != std::string::npos);
+  CHECK(result.err.find("limit of 0.5 GiB") != std::string::npos);
   CHECK_FALSE(fs::exists(dir));
 }
 

@@ -1,5 +1,6 @@
 // `beamlqr fem`: the real binary, its outputs, exit codes and error lines. The numbers are
-// checked against their acceptance levels (issue 4), not against stored output.
+// checked against the FEM validation's acceptance levels (the report's Section 2), not
+// against stored output.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +18,7 @@ TEST_CASE("beamlqr fem writes the cross-validation of the default beam", "[cli]"
   REQUIRE(run.summary["omega_fem"].size() == 98);  // 2 x 49 free DOFs
   REQUIRE(run.summary["omega_analytic"].size() == 98);
   REQUIRE(run.summary["relative_error"].size() == 98);
-  // Issue 4: 20.423923 vs 20.423922 rad/s, relative error ~5.6e-8.
+  // The report's Section 2: 20.423923 vs 20.423922 rad/s, relative error ~5.6e-8.
   CHECK(run.summary["omega_fem"][0].get<double>() == Approx(20.423923).margin(5e-7));
   CHECK(run.summary["omega_analytic"][0].get<double>() == Approx(20.423922).margin(5e-7));
   CHECK(run.summary["relative_error"][0].get<double>() == Approx(5.6e-8).epsilon(0.02));

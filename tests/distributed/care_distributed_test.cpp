@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -16,9 +17,11 @@
 #include <vector>
 
 #include "beamlqr/control/care.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/distributed/distributed_matrix.hpp"
 #include "beamlqr/distributed/process_grid.hpp"
 #include "beamlqr/studies/lqr_scenario.hpp"
+#include "dense_operations.hpp"  // private (lib/src/distributed): workspace_size
 #ifdef BEAMLQR_HAVE_CAREX
 #include "carex.hpp"
 #endif
@@ -382,4 +385,106 @@ TEST_CASE("solve_care_distributed: the iteration limit is a status on every rank
   CHECK(result.refinement_steps == 0);
   CHECK(result.lyapunov_iterations == 0);
   CHECK(same_on_all_ranks(beamlqr::to_string(result.info)));
+}
+
+TEST_CASE("solve_care_distributed: a block far larger than the matrix is clamped to 2n",
+          "[distributed]") {
+  // 36 states, W of order 72: a block of 10^6 once made ScaLAPACK ask for (LOCr + NB) NB
+  // workspace doubles, which overflowed int (std::length_error). Every block >= 72 leaves each
+  // matrix whole on process (0, 0), so the clamped solve is the 72-block one, to the bit.
+  const beamlqr::studies::LqrProblem problem = beam_problem(10);
+  const int n = static_cast<int>(problem.A.rows());
+  REQUIRE(n == 36);
+  const MatrixXd G = problem.B * problem.R.inverse() * problem.B.transpose();
+  for (const auto& [rows, cols] : grid_shapes()) {
+    INFO("grid " << rows << " x " << cols);
+    const ProcessGrid huge(MPI_COMM_WORLD, rows, cols, 1'000'000);
+    const ProcessGrid exact(MPI_COMM_WORLD, rows, cols, 2 * n);
+    const DistributedCareResult clamped =
+        solve_care_distributed(huge, problem.A, problem.B, problem.Q, problem.R);
+    const DistributedCareResult reference =
+        solve_care_distributed(exact, problem.A, problem.B, problem.Q, problem.R);
+    CHECK(clamped.relative_residual <= kResidualTarget);
+    CHECK(clamped.iterations == reference.iterations);
+    // P_distributed lives on the caller's grid, with the caller's block.
+    REQUIRE(clamped.P_distributed);
+    CHECK(&clamped.P_distributed->grid() == &huge);
+    CHECK(clamped.P_distributed->descriptor()[4] == 1'000'000);
+    const MatrixXd gathered = clamped.P_distributed->gather();
+    if (world_rank() == 0) {
+      CHECK(clamped.P == reference.P);
+      CHECK(clamped.gain == reference.gain);
+      CHECK(gathered == clamped.P);
+    }
+
+    // Distributed input on the huge block: copied onto the clamped grid and back.
+    const DistributedMatrix A = DistributedMatrix::scatter(huge, problem.A);
+    const DistributedMatrix G_huge = DistributedMatrix::scatter(huge, G);
+    const DistributedMatrix Q = DistributedMatrix::scatter(huge, problem.Q);
+    const DistributedCareResult from_distributed = solve_care_distributed(A, G_huge, Q);
+    const DistributedCareResult from_exact = solve_care_distributed(
+        DistributedMatrix::scatter(exact, problem.A), DistributedMatrix::scatter(exact, G),
+        DistributedMatrix::scatter(exact, problem.Q));
+    REQUIRE(from_distributed.P_distributed);
+    CHECK(&from_distributed.P_distributed->grid() == &huge);
+    const MatrixXd P_huge = from_distributed.P_distributed->gather();
+    const MatrixXd P_exact = from_exact.P_distributed->gather();
+    if (world_rank() == 0) CHECK(P_huge == P_exact);
+  }
+}
+
+TEST_CASE("solve_care_distributed: a solve above the allocation limit is refused on every rank",
+          "[distributed]") {
+  // n = 36 on one process: 11 x 36^2 + 3 x 72^2 doubles = 0.24 MB of local parts, refused
+  // against 64 KiB on every rank (the largest process's estimate decides), before any matrix.
+  const beamlqr::studies::LqrProblem problem = beam_problem(10);
+  const ProcessGrid grid = ProcessGrid::squarest(MPI_COMM_WORLD, 16);
+  const beamlqr::ScopedAllocationLimit limit(std::uint64_t{1} << 16);
+  std::string message;
+  try {
+    (void)solve_care_distributed(grid, problem.A, problem.B, problem.Q, problem.R);
+  } catch (const beamlqr::AllocationError& error) {
+    message = error.what();
+  }
+  CHECK_THAT(message, Catch::Contains("solve_care_distributed: n = 36") &&
+                          Catch::Contains("GiB of memory") &&
+                          Catch::Contains("limit of 6.1e-05 GiB"));
+  CHECK(same_on_all_ranks(message));
+  const DistributedMatrix A = DistributedMatrix::scatter(grid, problem.A);
+  const DistributedMatrix G = DistributedMatrix::scatter(grid, MatrixXd::Identity(36, 36));
+  const DistributedMatrix Q = DistributedMatrix::scatter(grid, problem.Q);
+  std::string distributed_message;
+  try {
+    (void)solve_care_distributed(A, G, Q);
+  } catch (const beamlqr::AllocationError& error) {
+    distributed_message = error.what();
+  }
+  CHECK_THAT(distributed_message, Catch::Contains("solve_care_distributed: n = 36"));
+  CHECK(same_on_all_ranks(distributed_message));
+}
+
+TEST_CASE("workspace_size: the largest request over the ranks, checked before it is allocated",
+          "[distributed]") {
+  using beamlqr::distributed::detail::workspace_size;
+  // Twice the larger of the query and the minimum, plus 1024; rank r asks for 100 (r + 1).
+  const double reported = 100.0 * (world_rank() + 1);
+  const int expected = 2 * 100 * world_size() + 1024;
+  CHECK(workspace_size(MPI_COMM_WORLD, "pdgetri", reported, 10, sizeof(double)) == expected);
+  CHECK(workspace_size(MPI_COMM_WORLD, "pdgetri", 0.0, 500, sizeof(double)) == 2024);
+  // A length beyond ScaLAPACK's int LWORK, on every rank (3e9 doubles: 2 x 3e9 + 1024).
+  const std::string too_long = invalid_argument_of(
+      [] { (void)workspace_size(MPI_COMM_WORLD, "pdgels", 3e9, 0, sizeof(double)); });
+  CHECK_THAT(too_long, Catch::Contains("pdgels: a ScaLAPACK workspace of 6000001024 entries") &&
+                           Catch::Contains("exceeds the int range"));
+  CHECK(same_on_all_ranks(too_long));
+  // Above the allocation limit: 2024 doubles against 1 KiB.
+  const beamlqr::ScopedAllocationLimit limit(1024);
+  std::string refused;
+  try {
+    (void)workspace_size(MPI_COMM_WORLD, "pdgetri", 0.0, 500, sizeof(double));
+  } catch (const beamlqr::AllocationError& error) {
+    refused = error.what();
+  }
+  CHECK_THAT(refused, Catch::Contains("pdgetri: a ScaLAPACK workspace of 2024 entries"));
+  CHECK(same_on_all_ranks(refused));
 }

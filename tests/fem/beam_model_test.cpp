@@ -4,10 +4,12 @@
 
 #include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <vector>
 
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/fem/assembly.hpp"
 
 namespace {
@@ -108,4 +110,59 @@ TEST_CASE("BeamModel rejects bad input", "[fem]") {
   CHECK_THROWS_AS(model.node_position(4), std::invalid_argument);
   CHECK_THROWS_AS(model.free_index(-1), std::invalid_argument);
   CHECK_THROWS_AS(model.free_index(8), std::invalid_argument);
+}
+
+TEST_CASE("BeamModel refuses a mesh above the allocation limit before assembling it", "[fem]") {
+  // The validated maximum, 2^24 elements, against a 16 GiB machine: the estimate (about
+  // 1.4 kB per element) is refused at once, nothing is assembled.
+  constexpr int kMaxElements = 1 << 24;
+  constexpr std::uint64_t kGib = std::uint64_t{1} << 30;
+  {
+    const beamlqr::ScopedAllocationLimit machine(16 * kGib);
+    try {
+      const BeamModel model(with_elements(kMaxElements));
+      FAIL("no AllocationError, " << model.free_dofs() << " free DOFs");
+    } catch (const beamlqr::AllocationError& error) {
+      CHECK_THAT(error.what(), Catch::Matchers::Contains("BeamModel: 16777216 elements") &&
+                                   Catch::Matchers::Contains("33554434 DOFs") &&
+                                   Catch::Matchers::Contains("GiB of memory") &&
+                                   Catch::Matchers::Contains("limit of 16 GiB"));
+      CHECK(error.requested() == beam_model_bytes(kMaxElements));
+      CHECK(error.limit_bytes() == 16 * kGib);
+    }
+  }
+  // The check compares the estimate itself: a limit of exactly the estimate builds the model,
+  // one byte less refuses it; the assembly alone checks its own, smaller, peak.
+  const std::uint64_t estimate = beam_model_bytes(1000).bytes();
+  {
+    const beamlqr::ScopedAllocationLimit exact(estimate);
+    CHECK(BeamModel(with_elements(1000)).free_dofs() == 1998);
+  }
+  {
+    const beamlqr::ScopedAllocationLimit below(estimate - 1);
+    CHECK_THROWS_AS(BeamModel(with_elements(1000)), beamlqr::AllocationError);
+    CHECK_NOTHROW(assemble_global_matrices(with_elements(1000)));
+  }
+  {
+    const beamlqr::ScopedAllocationLimit below(global_matrices_bytes(1000).bytes() - 1);
+    CHECK_THROWS_WITH(assemble_global_matrices(with_elements(1000)),
+                      Catch::Matchers::Contains("assemble_global_matrices: 1000 elements"));
+  }
+}
+
+TEST_CASE("The memory estimates cover what the model keeps", "[fem]") {
+  for (const int elements : {1, 7, 100}) {
+    CAPTURE(elements);
+    const BeamModel model(with_elements(elements), BoundaryCondition::ClampedFree);
+    const GlobalMatrices global = assemble_global_matrices(with_elements(elements));
+    const auto stored = [](const Eigen::SparseMatrix<double>& m) {
+      return beamlqr::ByteCount::sparse_matrix(m.nonZeros(), m.cols());
+    };
+    // The formula's entry count is the assembled pattern's: 12 N_e + 4.
+    CHECK(global.mass.nonZeros() == 12 * elements + 4);
+    CHECK(global.stiffness.nonZeros() == 12 * elements + 4);
+    CHECK(stored(global.mass) + stored(global.stiffness) <= global_matrices_bytes(elements));
+    CHECK(stored(model.mass()) + stored(model.stiffness()) <= beam_model_bytes(elements));
+    CHECK(global_matrices_bytes(elements) <= beam_model_bytes(elements));
+  }
 }

@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "beamlqr/analytic/beam_spectra.hpp"
 #include "beamlqr/analytic/modes.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/fem/convergence.hpp"
 #include "beamlqr/fem/loads.hpp"
 #include "fem/modal_rounding.hpp"
@@ -153,7 +155,7 @@ TEST_CASE("Mode shapes match the analytic modes (MAC) at 50 elements", "[fem]") 
     CAPTURE(n);
     const double mac =
         modal_assurance_criterion(modal.shapes.col(n - 1), analytic_clamped_shape(model, n));
-    CHECK(mac >= 1 - 1e-9);  // issue 4's acceptance level
+    CHECK(mac >= 1 - 1e-9);  // the FEM validation's acceptance level
   }
   // Pinned-pinned: h_n = sin(n pi x / L), slope (n pi / L) cos(n pi x / L).
   const BeamModel pinned(BeamParameters{}, BoundaryCondition::PinnedPinned);
@@ -317,4 +319,38 @@ TEST_CASE("modal_assurance_criterion closed forms", "[fem]") {
   CHECK_THROWS_AS(modal_assurance_criterion(Eigen::VectorXd(), Eigen::VectorXd()),
                   std::invalid_argument);
   CHECK_THROWS_AS(modal_assurance_criterion(a, Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
+TEST_CASE("compute_modal_model refuses a dense eigenproblem above the allocation limit", "[fem]") {
+  // 100 000 elements: 199 998 free DOFs, five dense matrices of 320 GB each. The sparse model
+  // itself is small (about 0.14 GB) and is built; the modal solve is refused before any of
+  // its matrices exists.
+  constexpr std::uint64_t kGib = std::uint64_t{1} << 30;
+  const BeamModel large(with_elements(100'000));
+  {
+    const beamlqr::ScopedAllocationLimit machine(64 * kGib);
+    try {
+      const ModalModel modal = compute_modal_model(large);
+      FAIL("no AllocationError, " << modal.frequencies.size() << " modes");
+    } catch (const beamlqr::AllocationError& error) {
+      CHECK_THAT(error.what(), Catch::Matchers::Contains("compute_modal_model: 199998 modes of "
+                                                         "199998 DOFs (100000 elements") &&
+                                   Catch::Matchers::Contains("GiB of memory") &&
+                                   Catch::Matchers::Contains("limit of 64 GiB"));
+      CHECK(error.requested() == modal_model_bytes(199'998, 199'998));
+    }
+    // Five modes still need the four square matrices of the reduction.
+    CHECK_THROWS_AS(compute_modal_model(large, {5}), beamlqr::AllocationError);
+  }
+  // 4 n^2 + n m + 4 n + 3 m doubles; the limit decides to the byte.
+  CHECK(modal_model_bytes(18, 3).bytes() == 8 * (4 * 18 * 18 + 18 * 3 + 4 * 18 + 3 * 3));
+  const BeamModel small(with_elements(10));  // 18 free DOFs
+  {
+    const beamlqr::ScopedAllocationLimit exact(modal_model_bytes(18, 3).bytes());
+    CHECK(compute_modal_model(small, {3}).frequencies.size() == 3);
+  }
+  {
+    const beamlqr::ScopedAllocationLimit below(modal_model_bytes(18, 3).bytes() - 1);
+    CHECK_THROWS_AS(compute_modal_model(small, {3}), beamlqr::AllocationError);
+  }
 }

@@ -7,10 +7,12 @@
 #include <boost/math/constants/constants.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
 #include "analytic/reference_roots.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/fem/convergence.hpp"
 
 namespace {
@@ -242,4 +244,30 @@ TEST_CASE("an invalid FEM validation spec names the field and the value", "[stud
   });
   CHECK_THROWS_WITH(run_fem_validation_study(coarse_mesh),
                     Contains("convergence_elements = 2") && Contains("convergence_modes = 3"));
+}
+
+TEST_CASE("the FEM validation study refuses meshes above the allocation limit up front",
+          "[studies][fem]") {
+  // 2000 elements keeping every mode: five dense matrices of 4002 DOFs (0.64 GB) on top of
+  // the sparse model. Against a 0.25 GiB limit the study is refused by validate(), before the
+  // main mesh exists.
+  FemValidationSpec spec = small_spec();
+  spec.parameters.elements = 2000;
+  CHECK(spec.estimated_bytes() > 5.0 * 4002 * 4002 * 8);
+  const beamlqr::ScopedAllocationLimit limit(std::uint64_t{1} << 28);
+  try {
+    spec.validate();
+    FAIL("no AllocationError");
+  } catch (const beamlqr::AllocationError& error) {
+    CHECK_THAT(error.what(), Contains("FemValidationSpec: the dense modal solves of 2000 "
+                                      "elements (main mesh)") &&
+                                 Contains("GiB of memory") && Contains("limit of 0.25 GiB"));
+  }
+  CHECK_THROWS_AS(run_fem_validation_study(spec), beamlqr::AllocationError);
+  // The convergence meshes count too: with 3 modes, still the four square matrices.
+  spec.parameters.elements = 10;
+  spec.convergence_elements = {5, 2000};
+  CHECK_THROWS_WITH(spec.validate(), Contains("of 2000 elements (finest convergence mesh)"));
+  spec.convergence_elements = {5, 10};
+  CHECK_NOTHROW(spec.validate());
 }

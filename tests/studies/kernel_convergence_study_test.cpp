@@ -4,8 +4,10 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/studies/kernel_width_study.hpp"
 
 using namespace beamlqr;
@@ -135,9 +137,8 @@ TEST_CASE("the convergence and width specs refuse bad input before computing", "
   spec.positions = {0.5, 1.0};
   CHECK_THROWS_WITH(spec.validate(), Catch::Contains("must lie in (0, 1)"));
   spec = {};
-  spec.elements = {10, 3000};
-  spec.memory_limit_bytes = 1e9;
-  CHECK_THROWS_WITH(spec.validate(), Catch::Contains("needs about") && Catch::Contains("MiB"));
+  spec.memory_limit_bytes = 0.0;
+  CHECK_THROWS_WITH(spec.validate(), Catch::Contains("memory_limit_bytes must be > 0"));
 
   studies::KernelWidthSpec width;
   width.control_weights = {1e-8, 0.0};
@@ -146,4 +147,50 @@ TEST_CASE("the convergence and width specs refuse bad input before computing", "
   CHECK_THROWS_WITH(width.validate(), Catch::Contains("more than 10^6 modes"));
   width.control_weights = {};
   CHECK_THROWS_WITH(width.validate(), Catch::Contains("empty"));
+}
+
+TEST_CASE("the convergence and width specs refuse a run above the memory limit", "[studies]") {
+  // 3000 elements: 40 dense matrices of 6000 DOFs, 40 x 6000^2 x 8 bytes = 10.7 GiB.
+  studies::KernelConvergenceSpec spec;
+  spec.elements = {10, 3000};
+  CHECK(spec.estimated_bytes() == 40.0 * 6000 * 6000 * 8);
+  spec.memory_limit_bytes = 1e9;  // the run's own limit, below the process-wide one
+  try {
+    spec.validate();
+    FAIL("no AllocationError");
+  } catch (const AllocationError& error) {
+    CHECK_THAT(error.what(), Catch::Contains("kernel convergence study: the structural LQR of "
+                                             "the finest mesh, 3000 elements") &&
+                                 Catch::Contains("needs an estimated 10.7 GiB of memory") &&
+                                 Catch::Contains("limit of 0.931 GiB") &&
+                                 Catch::Contains("memory_limit_bytes"));
+    CHECK(error.limit_bytes() == 1'000'000'000);
+  }
+  // With no limit of its own the process-wide one decides: the same mechanism.
+  spec.memory_limit_bytes = std::numeric_limits<double>::infinity();
+  {
+    const ScopedAllocationLimit machine(std::uint64_t{8} << 30);
+    CHECK_THROWS_WITH(spec.validate(),
+                      Catch::Contains("limit of 8 GiB") && Catch::Contains("set_allocation_limit"));
+  }
+  {  // A run's own limit never raises the process-wide one.
+    const ScopedAllocationLimit machine(std::uint64_t{8} << 30);
+    spec.memory_limit_bytes = 1e12;
+    CHECK_THROWS_AS(spec.validate(), AllocationError);
+  }
+
+  // The width sweep: a 10^6-point grid on 4000 elements, 10^6 x 8000 doubles of FEM basis.
+  studies::KernelWidthSpec width;
+  width.grid_points = 1'000'000;
+  width.fem_elements = 4000;
+  {
+    const ScopedAllocationLimit machine(std::uint64_t{16} << 30);
+    CHECK_THROWS_AS(width.validate(), AllocationError);
+    CHECK_THROWS_WITH(width.validate(),
+                      Catch::Contains("kernel width study: the FEM basis and kernels on 1000000 "
+                                      "grid points of a 4000-element mesh") &&
+                          Catch::Contains("GiB of memory") && Catch::Contains("limit of 16 GiB"));
+  }
+  width.memory_limit_bytes = -1.0;
+  CHECK_THROWS_WITH(width.validate(), Catch::Contains("memory_limit_bytes must be > 0"));
 }

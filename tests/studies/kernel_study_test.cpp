@@ -7,11 +7,13 @@
 #include <boost/math/constants/constants.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
 #include "analytic/reference_roots.hpp"
 #include "beamlqr/analytic/modes.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 
 namespace {
 
@@ -230,14 +232,41 @@ TEST_CASE("an invalid kernel study spec names the field and the value", "[studie
                    "diagonal_points (x0) = 0.1 is given twice"});
   cases.push_back(
       {"grid = 2", with([](KernelStudySpec& s) { s.grid_points = 2; }), "grid_points = 2"});
+  // 74.5 GiB of mode table, refused against any machine below that (here 16 GiB).
   cases.push_back({"table too large", with([](KernelStudySpec& s) {
                      s.grid_points = 100'001;
                      s.truncation_orders = {100'000};
                    }),
                    "100001 x 100000"});
+  const beamlqr::ScopedAllocationLimit machine(std::uint64_t{16} << 30);
   for (const Case& c : cases) {
     CAPTURE(c.what);
     CHECK_THROWS_AS(c.spec.validate(), std::invalid_argument);
     CHECK_THROWS_WITH(run_kernel_study(c.spec), Contains("KernelStudySpec") && Contains(c.message));
   }
+}
+
+TEST_CASE("the kernel study refuses a run above the allocation limit before any table",
+          "[studies][kernel]") {
+  // One mode table of 100002 points x 10^5 modes dominates: 8.0e10 bytes, 74.5 GiB.
+  KernelStudySpec spec;
+  spec.grid_points = 100'001;
+  spec.truncation_orders = {10, 100'000};
+  spec.diagonal_points = {0.5};
+  const double table = 100'002.0 * 100'000 * 8;
+  CHECK(spec.estimated_bytes() >= table);
+  // The rest: 2 N_tr x 3 kernels + 2 profiles of 100002 points and 11 modal vectors.
+  CHECK(spec.estimated_bytes() == table + 8.0 * (100'002 * 14 + 11 * 100'000 + 100'002));
+  const beamlqr::ScopedAllocationLimit machine(std::uint64_t{16} << 30);
+  try {
+    (void)run_kernel_study(spec);
+    FAIL("no AllocationError");
+  } catch (const beamlqr::AllocationError& error) {
+    CHECK_THAT(error.what(), Contains("KernelStudySpec: the mode tables of grid_points x max "
+                                      "truncation_orders = 100001 x 100000") &&
+                                 Contains("estimated 74.5 GiB") && Contains("limit of 16 GiB"));
+  }
+  // The default (Figure 2) spec is far inside: a 1002 x 160 table.
+  CHECK(KernelStudySpec{}.estimated_bytes() < 1e7);
+  CHECK_NOTHROW(KernelStudySpec{}.validate());
 }

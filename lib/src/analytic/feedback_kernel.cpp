@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 
 namespace beamlqr::analytic {
@@ -110,6 +111,9 @@ ModalKernelWeights feedback_kernel_weights(FeedbackKernel kernel, int ntr, CostW
   require(std::isfinite(control_weight) && control_weight > 0.0,
           "feedback_kernel_weights: the control weight c must be finite and positive, got " +
               std::to_string(control_weight));
+  constexpr std::int64_t kVectors = 3;  // weights, regular weights, the roots
+  require_allocation("feedback_kernel_weights: " + std::to_string(ntr) + " modes (3 vectors)",
+                     ByteCount::doubles(kVectors * ntr));
   ModalKernelWeights result;
   result.delta_weight = delta_weight(kernel, cost, control_weight);
   result.green_coefficient = green_coefficient(kernel, cost, control_weight);
@@ -135,6 +139,9 @@ Eigen::MatrixXd clamped_clamped_mode_table(const Eigen::Ref<const Eigen::VectorX
     require(
         points(i) >= 0.0 && points(i) <= 1.0,
         "clamped_clamped_mode_table: points must lie in [0, 1], got " + std::to_string(points(i)));
+  require_allocation("clamped_clamped_mode_table: " + std::to_string(points.size()) + " points x " +
+                         std::to_string(ntr) + " modes (doubles)",
+                     ByteCount::dense_matrix(points.size(), ntr));
   Eigen::MatrixXd table(points.size(), ntr);
   for (int n = 1; n <= ntr; ++n) {
     const ClampedClampedMode mode(n, normalization);
@@ -150,6 +157,12 @@ Eigen::MatrixXd modal_kernel_matrix(const Eigen::Ref<const Eigen::MatrixXd>& row
           "modal_kernel_matrix: both mode tables need one column per weight, got " +
               std::to_string(row_modes.cols()) + " and " + std::to_string(column_modes.cols()) +
               " columns for " + std::to_string(weights.size()) + " weights");
+  // The result, and T_x diag(w), which Eigen evaluates before the matrix product.
+  require_allocation("modal_kernel_matrix: a " + std::to_string(row_modes.rows()) + " x " +
+                         std::to_string(column_modes.rows()) + " kernel from " +
+                         std::to_string(weights.size()) + " modes (doubles)",
+                     ByteCount::dense_matrix(row_modes.rows(), column_modes.rows()) +
+                         ByteCount::dense_matrix(row_modes.rows(), weights.size()));
   return row_modes * weights.asDiagonal() * column_modes.transpose();
 }
 

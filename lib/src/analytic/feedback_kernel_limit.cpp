@@ -1,9 +1,11 @@
 #include "beamlqr/analytic/feedback_kernel_limit.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "beamlqr/analytic/green_function.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 
 namespace beamlqr::analytic {
@@ -17,6 +19,12 @@ FeedbackKernelLimit feedback_kernel_limit(FeedbackKernel kernel, CostWeighting c
               to_string(kernel));
   require(x0 >= 0.0 && x0 <= 1.0,
           "feedback_kernel_limit: x0 must lie in [0, 1], got " + std::to_string(x0));
+  // The table of every point, and the weights (3 ntr), roots, remainder and h_n(x0).
+  constexpr std::int64_t kModalVectors = 6;
+  require_allocation("feedback_kernel_limit: " + std::to_string(points.size()) + " points x " +
+                         std::to_string(std::max(ntr, 0)) + " modes (doubles)",
+                     ByteCount::dense_matrix(points.size(), std::max(ntr, 0)) +
+                         ByteCount::doubles(kModalVectors * std::max(ntr, 0) + points.size()));
   const ModalKernelWeights weights =
       feedback_kernel_weights(kernel, ntr, cost, ModeNormalization::UnitL2, control_weight);
   const double c = weights.green_coefficient;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "asymptotic_offset_root.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 
 namespace beamlqr::analytic {
@@ -19,6 +20,8 @@ double clamped_clamped_root(int n) {
 
 std::vector<double> clamped_clamped_roots(int count) {
   require(count >= 1, "clamped_clamped_roots: count must be >= 1, got " + std::to_string(count));
+  require_allocation("clamped_clamped_roots: " + std::to_string(count) + " roots (doubles)",
+                     ByteCount::doubles(count));
   std::vector<double> roots;
   roots.reserve(static_cast<std::size_t>(count));
   for (int n = 1; n <= count; ++n) roots.push_back(clamped_clamped_root(n));

@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "beamlqr/core/allocation_budget.hpp"
 #include "dense_operations.hpp"
 #include "distributed_balancing.hpp"
 #include "hamiltonian_balancing.hpp"  // lib/src/control: the balancing of solve_care
 #include "input_checks.hpp"           // lib/src/control: its input checks
+#include "scalapack.hpp"
 #include "sign_function.hpp"
 
 namespace beamlqr::distributed {
@@ -163,6 +167,47 @@ void estimate_errors(const BalancedEquation& eq, const DistributedMatrix& P,
       (P.rows() + 4) * std::numeric_limits<double>::epsilon() * residual.scale_balanced;
   result.forward_error_estimate =
       sep_inverse * (norm(residual.matrix, whole(residual.matrix), 'F') + rounding) / p_norm;
+}
+
+// The grid of the solve when `grid`'s block exceeds 2n, the order of the Hamiltonian's W, the
+// largest matrix of the solve: the same processes with block 2n. Both leave every matrix
+// whole on process (0, 0), so the layout and the arithmetic are the same, but ScaLAPACK sizes
+// its workspaces by the block, (LOCr + NB) NB, 10^12 doubles for NB = 10^6. Collective.
+std::optional<ProcessGrid> clamped_grid(const ProcessGrid& grid, int n) {
+  std::optional<ProcessGrid> clamped;
+  if (grid.block_size() > 2 * n)
+    clamped.emplace(grid.communicator(), grid.process_rows(), grid.process_cols(), 2 * n);
+  return clamped;
+}
+
+// Refuses, on every process together, a solve whose matrices exceed the allocation limit on
+// the process that holds the most: its local parts (numroc) of at most 11 n x n matrices (the
+// caller's A, G, Q, their copies on a clamped grid, the symmetrized Q and its work matrix, the
+// balanced copies) and of W with the sign iteration's two more copies of it, plus
+// `root_dense_doubles` on the root (the dense overload's prepared copies). Collective.
+void require_solve_memory(const ProcessGrid& grid, int n, std::int64_t root_dense_doubles) {
+  const auto local = [&grid](int rows, int cols) {
+    const int block = grid.block_size(), source = 0;
+    const int my_row = grid.my_row(), my_col = grid.my_col();
+    const int process_rows = grid.process_rows(), process_cols = grid.process_cols();
+    const std::int64_t local_rows = numroc_(&rows, &block, &my_row, &source, &process_rows);
+    const std::int64_t local_cols = numroc_(&cols, &block, &my_col, &source, &process_cols);
+    return ByteCount::dense_matrix(std::max<std::int64_t>(1, local_rows),
+                                   std::max<std::int64_t>(1, local_cols));
+  };
+  constexpr std::uint64_t kSquareMatrices = 11, kHamiltonianCopies = 3;
+  const ByteCount own = kSquareMatrices * local(n, n) + kHamiltonianCopies * local(2 * n, 2 * n) +
+                        ByteCount::doubles(grid.is_root() ? root_dense_doubles : 0);
+  // The largest process's estimate, the same on every process (saturated counts stay so).
+  const unsigned long long mine = own.bytes();
+  unsigned long long largest = 0;
+  MPI_Allreduce(&mine, &largest, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, grid.communicator());
+  require_allocation("solve_care_distributed: n = " + std::to_string(n) + " on a " +
+                         std::to_string(grid.process_rows()) + " x " +
+                         std::to_string(grid.process_cols()) + " grid, block " +
+                         std::to_string(grid.block_size()) +
+                         " (the local parts of the largest process)",
+                     ByteCount(largest));
 }
 
 void check_options(const DistributedCareOptions& options) {
@@ -318,6 +363,25 @@ void require_symmetric(const DistributedMatrix& M, const char* name) {
                      ", max |M| = " + control::detail::to_text(scale) + ")");
 }
 
+// The distributed-input solve once the sizes and the grid are settled.
+DistributedCareResult solve_distributed_input(const DistributedMatrix& A,
+                                              const DistributedMatrix& G,
+                                              const DistributedMatrix& Q,
+                                              const DistributedCareOptions& options) {
+  const ProcessGrid& grid = A.grid();
+  const int n = A.rows();
+  require_symmetric(G, "G");
+  require_symmetric(Q, "Q");
+  DistributedMatrix Q_symmetric = copy_of(Q);
+  DistributedMatrix work(grid, n, n);
+  detail::symmetrize(Q_symmetric, work);
+  // control::solve_care's balancing from distributed row and column sums, as the dense
+  // overload computes it on the root from (Q + Q^T) / 2.
+  const Eigen::VectorXd d =
+      options.balance ? detail::balance_hamiltonian(A, G, Q_symmetric) : Eigen::VectorXd::Ones(n);
+  return solve_balanced(A, G, Q_symmetric, d, options);
+}
+
 }  // namespace
 
 std::string DistributedCareResult::report() const {
@@ -342,6 +406,17 @@ DistributedCareResult solve_care_distributed(const ProcessGrid& grid,
                                              const DistributedCareOptions& options) {
   check_options(options);
   const MPI_Comm comm = grid.communicator();
+  // The sizes first, for the memory check before anything of their size exists.
+  int sizes[2] = {grid.is_root() ? static_cast<int>(A.rows()) : 0,
+                  grid.is_root() ? static_cast<int>(B.cols()) : 0};
+  MPI_Bcast(sizes, 2, MPI_INT, 0, comm);
+  const int n = sizes[0];
+  const std::int64_t m = sizes[1];
+  const std::optional<ProcessGrid> clamped = n > 0 ? clamped_grid(grid, n) : std::nullopt;
+  const ProcessGrid& solve_grid = clamped ? *clamped : grid;
+  // On the root: Bt, the gain (m x n each), G, (Q + Q^T) / 2, the gathered P (n x n each) and
+  // the Cholesky factor of R.
+  if (n > 0) require_solve_memory(solve_grid, n, 2 * m * n + 3 * std::int64_t{n} * n + m * m);
   DenseEquation eq;
   std::string failure;
   if (grid.is_root()) {
@@ -352,17 +427,16 @@ DistributedCareResult solve_care_distributed(const ProcessGrid& grid,
     }
   }
   require_on_all(comm, !failure.empty(), failure);
-  int n = grid.is_root() ? static_cast<int>(A.rows()) : 0;
-  MPI_Bcast(&n, 1, MPI_INT, 0, comm);
   if (!grid.is_root()) eq.d.resize(n);
   MPI_Bcast(eq.d.data(), n, MPI_DOUBLE, 0, comm);
-  const DistributedMatrix A_distributed = DistributedMatrix::scatter(grid, A);
-  const DistributedMatrix G_distributed = DistributedMatrix::scatter(grid, eq.G);
+  const DistributedMatrix A_distributed = DistributedMatrix::scatter(solve_grid, A);
+  const DistributedMatrix G_distributed = DistributedMatrix::scatter(solve_grid, eq.G);
   const Matrix Q_symmetric = grid.is_root() ? Matrix((Q + Q.transpose()) / 2.0) : Matrix();
-  const DistributedMatrix Q_distributed = DistributedMatrix::scatter(grid, Q_symmetric);
+  const DistributedMatrix Q_distributed = DistributedMatrix::scatter(solve_grid, Q_symmetric);
   DistributedCareResult result =
       solve_balanced(A_distributed, G_distributed, Q_distributed, eq.d, options);
   result.P = result.P_distributed->gather();
+  if (clamped) result.P_distributed = detail::copy_to(*result.P_distributed, grid);
   if (grid.is_root()) result.gain = eq.cholesky.matrixU().solve(eq.Bt * result.P);
   return result;
 }
@@ -385,16 +459,14 @@ DistributedCareResult solve_care_distributed(const DistributedMatrix& A, const D
                      size_text(G) + " and " + size_text(Q));
   require_on_all(comm, !detail::all_finite(A) || !detail::all_finite(G) || !detail::all_finite(Q),
                  "solve_care_distributed: A, G or Q has non-finite entries");
-  require_symmetric(G, "G");
-  require_symmetric(Q, "Q");
-  DistributedMatrix Q_symmetric = copy_of(Q);
-  DistributedMatrix work(grid, n, n);
-  detail::symmetrize(Q_symmetric, work);
-  // control::solve_care's balancing from distributed row and column sums, as the dense
-  // overload computes it on the root from (Q + Q^T) / 2.
-  const Eigen::VectorXd d =
-      options.balance ? detail::balance_hamiltonian(A, G, Q_symmetric) : Eigen::VectorXd::Ones(n);
-  return solve_balanced(A, G, Q_symmetric, d, options);
+  const std::optional<ProcessGrid> clamped = clamped_grid(grid, n);
+  require_solve_memory(clamped ? *clamped : grid, n, 0);
+  if (!clamped) return solve_distributed_input(A, G, Q, options);
+  DistributedCareResult result =
+      solve_distributed_input(detail::copy_to(A, *clamped), detail::copy_to(G, *clamped),
+                              detail::copy_to(Q, *clamped), options);
+  result.P_distributed = detail::copy_to(*result.P_distributed, grid);
+  return result;
 }
 
 }  // namespace beamlqr::distributed

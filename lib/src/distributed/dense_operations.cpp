@@ -1,9 +1,14 @@
 #include "dense_operations.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
+#include "beamlqr/core/allocation_budget.hpp"
+#include "beamlqr/core/error.hpp"
 #include "scalapack.hpp"
 
 namespace beamlqr::distributed::detail {
@@ -13,10 +18,6 @@ namespace {
 // has been seen writing past it on 2 processes (PDGEHRD, PDORMHR, PDHSEQR): every query goes
 // into a padded array, and the answer is taken twice, plus the routine's documented minimum.
 constexpr std::size_t kQueryPadding = 64;
-
-int workspace_size(double reported, long minimum) {
-  return static_cast<int>(2 * std::max(static_cast<long>(reported), minimum) + 1024);
-}
 
 int local_size(int n, int block, int process, int processes) {
   const int source = 0;
@@ -30,6 +31,32 @@ bool any_on(MPI_Comm comm, bool local) {
 }
 
 }  // namespace
+
+int workspace_size(MPI_Comm comm, const char* routine, double reported, std::int64_t minimum,
+                   std::size_t entry_bytes) {
+  // In doubles, which hold every candidate exactly below 2^53 and cannot wrap above it.
+  const double answer = std::isfinite(reported) ? std::max(reported, 0.0) : 0.0;
+  const double wanted = 2.0 * std::max(answer, static_cast<double>(minimum)) + 1024.0;
+  double largest = 0.0;
+  MPI_Allreduce(&wanted, &largest, 1, MPI_DOUBLE, MPI_MAX, comm);
+  std::ostringstream count;
+  count.precision(17);  // every integer below 2^53 in full
+  count << largest;
+  const std::string what =
+      std::string(routine) + ": a ScaLAPACK workspace of " + count.str() + " entries";
+  require(largest <= INT_MAX, what + " exceeds the int range of its length (" +
+                                  std::to_string(INT_MAX) + "); use a smaller block size");
+  require_allocation(what, ByteCount::array(static_cast<std::int64_t>(largest), entry_bytes));
+  return static_cast<int>(largest);
+}
+
+DistributedMatrix copy_to(const DistributedMatrix& M, const ProcessGrid& grid) {
+  DistributedMatrix copy(grid, M.rows(), M.cols());
+  const int m = M.rows(), n = M.cols(), one = 1, context = M.grid().context();
+  pdgemr2d_(&m, &n, M.local_data(), &one, &one, M.descriptor_data(), copy.local_data(), &one, &one,
+            copy.descriptor_data(), &context);
+  return copy;
+}
 
 Block whole(const DistributedMatrix& M) { return {0, 0, M.rows(), M.cols()}; }
 
@@ -114,9 +141,12 @@ bool invert(DistributedMatrix& M, double& log_abs_determinant) {
   pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work_query.data(),
            &query, iwork_query.data(), &query, &info);
   // PDGETRI's minimum: LWORK = LOCr(N) NB, LIWORK <= LOCc(N) + LOCr(N) + 2 NB (all grids).
-  const long rows = M.local_rows(), cols = M.local_cols();
-  const int lwork = workspace_size(work_query[0], (rows + block) * block);
-  const int liwork = workspace_size(iwork_query[0], rows + cols + 2L * block);
+  const std::int64_t rows = M.local_rows(), cols = M.local_cols();
+  const MPI_Comm comm = grid.communicator();
+  const int lwork =
+      workspace_size(comm, "pdgetri", work_query[0], (rows + block) * block, sizeof(double));
+  const int liwork =
+      workspace_size(comm, "pdgetri", iwork_query[0], rows + cols + 2L * block, sizeof(int));
   std::vector<double> work(static_cast<std::size_t>(lwork));
   std::vector<int> iwork(static_cast<std::size_t>(liwork));
   pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work.data(), &lwork,
@@ -133,9 +163,10 @@ bool least_squares(DistributedMatrix& A, DistributedMatrix& B) {
   pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(), &one,
           &one, B.descriptor_data(), work_query.data(), &query, &info, 1);
   // PDGELS's minimum is below LTAU + (LOCr(M) + LOCc(N) + LOCc(NRHS) + 2 NB) NB.
-  const long local_extent =
+  const std::int64_t local_extent =
       A.local_rows() + A.local_cols() + B.local_cols() + B.local_rows() + 2L * block;
-  const int lwork = workspace_size(work_query[0], (local_extent + block) * block);
+  const int lwork = workspace_size(grid.communicator(), "pdgels", work_query[0],
+                                   (local_extent + block) * block, sizeof(double));
   std::vector<double> work(static_cast<std::size_t>(lwork));
   pdgels_("N", &m, &n, &nrhs, A.local_data(), &one, &one, A.descriptor_data(), B.local_data(), &one,
           &one, B.descriptor_data(), work.data(), &lwork, &info, 1);

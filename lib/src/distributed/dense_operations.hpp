@@ -4,7 +4,13 @@
 /// (PBLAS and ScaLAPACK, Blackford et al. 1997), with 0-based submatrix offsets. Every
 /// function is collective over the matrices' grid and returns the same value on every process.
 
+#include <mpi.h>
+
+#include <cstddef>
+#include <cstdint>
+
 #include "beamlqr/distributed/distributed_matrix.hpp"
+#include "beamlqr/distributed/process_grid.hpp"
 
 namespace beamlqr::distributed::detail {
 
@@ -46,5 +52,18 @@ void add_to_diagonal(DistributedMatrix& M, Block b, double value);
 /// column rank with rows >= cols (pdgels, QR; A destroyed). False if pdgels fails or the
 /// solution is not finite (pdgels does not test the rank).
 [[nodiscard]] bool least_squares(DistributedMatrix& A, DistributedMatrix& B);
+
+/// M copied onto `grid`, a grid of M's processes with another block size (pdgemr2d).
+/// Collective.
+[[nodiscard]] DistributedMatrix copy_to(const DistributedMatrix& M, const ProcessGrid& grid);
+
+/// The length of a ScaLAPACK workspace of `routine`: twice the larger of its workspace query's
+/// answer `reported` and its documented `minimum`, plus 1024 (see dense_operations.cpp), the
+/// largest over the processes of `comm`, so that it is the same on all. Collective.
+/// @throws std::invalid_argument on every process if it exceeds ScaLAPACK's int LWORK.
+/// @throws beamlqr::AllocationError on every process if its entries of `entry_bytes` bytes
+///         exceed beamlqr::allocation_limit().
+[[nodiscard]] int workspace_size(MPI_Comm comm, const char* routine, double reported,
+                                 std::int64_t minimum, std::size_t entry_bytes);
 
 }  // namespace beamlqr::distributed::detail

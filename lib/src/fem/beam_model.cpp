@@ -7,9 +7,31 @@
 
 namespace beamlqr::fem {
 
+ByteCount beam_model_bytes(int elements) {
+  const std::int64_t n = elements;
+  const std::int64_t dofs = 2 * (n + 1);
+  const std::int64_t entries = 12 * n + 4;  // of the assembled M or K (assembly.cpp)
+  const ByteCount matrix = ByteCount::sparse_matrix(entries, dofs);
+  constexpr std::uint64_t kProductTemporaries = 5;
+  // removed (bits), free_index_of_global_, free_dof_indices_ at up to twice its size.
+  const ByteCount indices =
+      ByteCount(static_cast<std::uint64_t>(dofs) / 8 + 1) + ByteCount::array(3 * dofs, sizeof(int));
+  const ByteCount restriction =
+      2 * matrix + indices + ByteCount::array(dofs, sizeof(Eigen::Triplet<double>)) +
+      ByteCount::sparse_matrix(dofs, dofs) + matrix +
+      kProductTemporaries * ByteCount::sparse_matrix(entries + dofs, dofs);
+  return larger(global_matrices_bytes(elements), restriction);
+}
+
 BeamModel::BeamModel(const BeamParameters& parameters, BoundaryCondition boundary_condition)
     : parameters_(parameters), boundary_condition_(boundary_condition) {
-  const GlobalMatrices global = assemble_global_matrices(parameters_);  // validates
+  parameters_.validate();
+  require_allocation("BeamModel: " + std::to_string(parameters_.elements) +
+                         " elements (sparse M and K of " +
+                         std::to_string(2 * (parameters_.elements + 1)) +
+                         " DOFs, assembled and restricted to the free DOFs)",
+                     beam_model_bytes(parameters_.elements));
+  const GlobalMatrices global = assemble_global_matrices(parameters_);
   const int global_dofs = static_cast<int>(global.mass.rows());
   const int last_node = parameters_.elements;
 

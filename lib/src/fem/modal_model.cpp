@@ -35,12 +35,25 @@ Eigen::Index largest_deflection(const BeamModel& model,
 
 }  // namespace
 
+ByteCount modal_model_bytes(Eigen::Index dofs, Eigen::Index modes) {
+  constexpr std::uint64_t kSquareMatrices = 4;  // K, its Cholesky factor, C, the eigenvectors
+  constexpr std::int64_t kVectors = 4;          // eigenvalues, diagonal, subdiagonal, Householder
+  return kSquareMatrices * ByteCount::dense_matrix(dofs, dofs) +
+         ByteCount::dense_matrix(dofs, modes) + ByteCount::doubles(kVectors * dofs) +
+         ByteCount::doubles(3 * modes);  // frequencies, modal masses, damping ratios
+}
+
 ModalModel compute_modal_model(const BeamModel& model, const ModalOptions& options) {
   const Eigen::Index n = model.free_dofs();
   require(options.modes == -1 || (options.modes >= 1 && options.modes <= n),
           "compute_modal_model: modes must be -1 (all) or in [1, " + std::to_string(n) + "], got " +
               std::to_string(options.modes));
   const Eigen::Index kept = options.modes == -1 ? n : options.modes;
+  require_allocation(
+      "compute_modal_model: " + std::to_string(kept) + " modes of " + std::to_string(n) +
+          " DOFs (" + std::to_string(model.parameters().elements) + " elements; dense " +
+          std::to_string(n) + " x " + std::to_string(n) + " generalized eigenproblem)",
+      modal_model_bytes(n, kept));
 
   // M phi = mu K phi with K = L L^T becomes C y = mu y, C = L^{-1} M L^{-T}, phi = L^{-T} y.
   const Eigen::MatrixXd stiffness = Eigen::MatrixXd(model.stiffness());

@@ -8,6 +8,7 @@
 #include "beamlqr/analytic/beam_spectra.hpp"
 #include "beamlqr/analytic/modes.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/convergence.hpp"
@@ -102,7 +103,35 @@ void run_convergence(const FemValidationSpec& spec, FemValidationResult& result)
   }
 }
 
+// The model and modal solve of `elements` elements keeping `modes` modes (-1: all), and what
+// stays alive after the solve (the model and the kept shapes).
+struct MeshPeak {
+  ByteCount solve, kept;
+};
+
+MeshPeak mesh_peak(int elements, int modes) {
+  const Eigen::Index dofs = 2 * (Eigen::Index{elements} + 1);
+  const Eigen::Index kept = modes == -1 ? dofs : std::min<Eigen::Index>(modes, dofs);
+  const ByteCount model = fem::beam_model_bytes(elements);
+  return {model + fem::modal_model_bytes(dofs, kept),
+          model + ByteCount::dense_matrix(dofs, kept) + ByteCount::doubles(3 * kept)};
+}
+
+ByteCount fem_validation_peak(const FemValidationSpec& spec) {
+  const MeshPeak main = mesh_peak(spec.parameters.elements, spec.modes);
+  ByteCount convergence;
+  for (const int elements : spec.convergence_elements)
+    convergence = larger(convergence, mesh_peak(elements, spec.convergence_modes).solve);
+  // The overlay: positions, the FEM and the analytic deflections of kFemOverlayModes modes.
+  const std::int64_t samples =
+      std::int64_t{kFemOverlaySamplesPerElement} * spec.parameters.elements + 1;
+  const ByteCount overlay = ByteCount::dense_matrix(samples, 2 * kFemOverlayModes + 2);
+  return larger(main.solve, main.kept + convergence) + overlay;
+}
+
 }  // namespace
+
+double FemValidationSpec::estimated_bytes() const { return fem_validation_peak(*this).to_double(); }
 
 void FemValidationSpec::validate() const {
   parameters.validate();
@@ -114,6 +143,11 @@ void FemValidationSpec::validate() const {
     require_mesh_size(elements, "convergence_elements");
   require(convergence_modes >= 1, "FemValidationSpec: convergence_modes = " +
                                       std::to_string(convergence_modes) + ", expected >= 1");
+  const int finest = *std::max_element(convergence_elements.begin(), convergence_elements.end());
+  require_allocation("FemValidationSpec: the dense modal solves of " +
+                         std::to_string(parameters.elements) + " elements (main mesh) and of " +
+                         std::to_string(finest) + " elements (finest convergence mesh)",
+                     fem_validation_peak(*this));
 }
 
 bool FemValidationResult::has_analytic_shapes() const noexcept {

@@ -10,6 +10,7 @@
 #include "beamlqr/analytic/modes.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
 #include "beamlqr/control/structural_lqr.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/convergence.hpp"
@@ -28,7 +29,6 @@ using detail::exact_text;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMaxTruncation = 1'000'000;
-using detail::kBytesPerDouble;
 using detail::kDenseMatricesAtPeak;
 
 constexpr std::array<analytic::FeedbackKernel, 2> kKernels = {analytic::FeedbackKernel::Position,
@@ -127,6 +127,25 @@ double first_mode_sensitivity(fem::FieldCost cost, analytic::FeedbackKernel kern
          * (std::abs(d_gamma) + std::abs(d_q));
 }
 
+// The two peaks of the run, which are never alive together.
+struct ConvergencePeaks {
+  std::int64_t finest = 0;  // elements of the finest mesh
+  std::int64_t points = 0;  // of the larger analytic table
+  ByteCount lqr, table;
+};
+
+ConvergencePeaks convergence_peaks(const KernelConvergenceSpec& spec) {
+  ConvergencePeaks peaks;
+  peaks.finest = spec.elements.empty() ? 0 : std::max(spec.elements.back(), 0);
+  const std::int64_t dofs = 2 * peaks.finest;
+  peaks.lqr = kDenseMatricesAtPeak * ByteCount::dense_matrix(dofs, dofs);
+  // The error quadrature's points (cell ends and Gauss points) or the profile grid with x0.
+  const std::int64_t error_points = peaks.finest * (std::max(spec.quadrature_points, 0) + 1) + 2;
+  peaks.points = std::max<std::int64_t>(error_points, std::int64_t{spec.profile_points} + 1);
+  peaks.table = ByteCount::dense_matrix(peaks.points, std::max(spec.truncation, 1));
+  return peaks;
+}
+
 }  // namespace
 
 analytic::CostWeighting analytic_weighting(fem::FieldCost cost) noexcept {
@@ -135,13 +154,8 @@ analytic::CostWeighting analytic_weighting(fem::FieldCost cost) noexcept {
 }
 
 double KernelConvergenceSpec::estimated_bytes() const {
-  const double finest = elements.empty() ? 0.0 : static_cast<double>(elements.back());
-  const double dofs = 2.0 * finest;
-  const double lqr = kDenseMatricesAtPeak * dofs * dofs * kBytesPerDouble;
-  const double error_points = finest * (quadrature_points + 1.0) + 2.0;
-  const double points = std::max(error_points, static_cast<double>(profile_points) + 1.0);
-  const double table = points * static_cast<double>(std::max(truncation, 1)) * kBytesPerDouble;
-  return std::max(lqr, table);
+  const ConvergencePeaks peaks = convergence_peaks(*this);
+  return larger(peaks.lqr, peaks.table).to_double();
 }
 
 void KernelConvergenceSpec::validate() const {
@@ -167,8 +181,16 @@ void KernelConvergenceSpec::validate() const {
           where + "quadrature_points must be in 1..20, got " + std::to_string(quadrature_points));
   require(profile_points >= 3,
           where + "profile_points must be >= 3, got " + std::to_string(profile_points));
-  detail::require_memory(where, estimated_bytes(), memory_limit_bytes,
-                         "fewer elements or a smaller N_tr");
+  const AllocationLimit limit =
+      allocation_limit_at_most(memory_limit_bytes, where + "memory_limit_bytes");
+  const ConvergencePeaks peaks = convergence_peaks(*this);
+  require_allocation(where + "the structural LQR of the finest mesh, " +
+                         std::to_string(peaks.finest) + " elements (" +
+                         std::to_string(kDenseMatricesAtPeak) + " dense matrices of " +
+                         std::to_string(2 * peaks.finest) + " DOFs), or the mode table of " +
+                         std::to_string(peaks.points) +
+                         " points x N_tr = " + std::to_string(truncation) + " modes",
+                     larger(peaks.lqr, peaks.table), limit);
 }
 
 KernelConvergenceResult run_kernel_convergence_study(const KernelConvergenceSpec& spec) {

@@ -8,6 +8,7 @@
 
 #include "beamlqr/analytic/green_function.hpp"
 #include "beamlqr/analytic/spectrum.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 
 namespace beamlqr::studies {
@@ -39,7 +40,26 @@ double max_abs_beyond(const Eigen::VectorXd& points, const Eigen::VectorXd& valu
   return largest;
 }
 
+ByteCount kernel_study_peak(const KernelStudySpec& spec) {
+  const std::int64_t points = std::int64_t{spec.grid_points} + 1;  // x0 may be inserted
+  const std::int64_t max_ntr =
+      spec.truncation_orders.empty()
+          ? 0
+          : *std::max_element(spec.truncation_orders.begin(), spec.truncation_orders.end());
+  const auto kernels = static_cast<std::uint64_t>(kKernelStudyKernels.size());
+  // Per x0 and N_tr: each kernel's profile and regular part; per x0: G and the points.
+  const std::uint64_t profiles_per_x0 = 2 * kernels * spec.truncation_orders.size() + 2;
+  // The weights (full and regular, per kernel) and the roots each computes, the table's row at
+  // x0 and the profile's temporaries.
+  const std::int64_t modal_vectors = 3 * static_cast<std::int64_t>(kernels) + 2;
+  return ByteCount::dense_matrix(points, std::max<std::int64_t>(max_ntr, 0)) +
+         ByteCount::doubles(points) * spec.diagonal_points.size() * profiles_per_x0 +
+         ByteCount::doubles(modal_vectors * std::max<std::int64_t>(max_ntr, 0) + points);
+}
+
 }  // namespace
+
+double KernelStudySpec::estimated_bytes() const { return kernel_study_peak(*this).to_double(); }
 
 void KernelStudySpec::validate() const {
   require(!truncation_orders.empty(), "KernelStudySpec: truncation_orders (N_tr) is empty");
@@ -60,9 +80,11 @@ void KernelStudySpec::validate() const {
   require(grid_points >= 3,
           "KernelStudySpec: grid_points = " + std::to_string(grid_points) + ", need at least 3");
   const int max_ntr = *std::max_element(truncation_orders.begin(), truncation_orders.end());
-  require(static_cast<double>(grid_points) * max_ntr <= kKernelMaxTableEntries,
-          "KernelStudySpec: grid_points x max truncation_orders = " + std::to_string(grid_points) +
-              " x " + std::to_string(max_ntr) + " exceeds the mode table limit of 5e7 entries");
+  require_allocation("KernelStudySpec: the mode tables of grid_points x max truncation_orders = " +
+                         std::to_string(grid_points) + " x " + std::to_string(max_ntr) +
+                         " and the profiles of " + std::to_string(diagonal_points.size()) +
+                         " x0 and " + std::to_string(truncation_orders.size()) + " N_tr",
+                     kernel_study_peak(*this));
 }
 
 const KernelMeasurement& KernelTruncation::of(analytic::FeedbackKernel kernel) const {

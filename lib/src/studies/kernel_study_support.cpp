@@ -5,8 +5,8 @@
 #include <ctime>
 #include <sstream>
 
-#include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/stiffness_factor.hpp"
+#include "proven_solution.hpp"
 
 namespace beamlqr::studies::detail {
 
@@ -33,17 +33,6 @@ Eigen::VectorXd as_vector(const std::vector<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-void require_memory(const std::string& where, double estimated_bytes, double limit_bytes,
-                    const std::string& advice) {
-  constexpr double kMiB = 1024.0 * 1024.0;
-  require(std::isfinite(limit_bytes) && limit_bytes > 0.0,
-          where + "the memory limit must be positive, got " + exact_text(limit_bytes));
-  require(estimated_bytes <= limit_bytes,
-          where + "the run needs about " + exact_text(std::ceil(estimated_bytes / kMiB)) +
-              " MiB, above the limit of " + exact_text(std::floor(limit_bytes / kMiB)) + " MiB (" +
-              advice + ", or raise the limit)");
-}
-
 control::StructuralSystem control_field_system(const fem::BeamModel& model) {
   control::StructuralSystem system;
   system.mass = Eigen::MatrixXd(model.mass());
@@ -68,8 +57,10 @@ control::StructuralCost control_field_cost(const fem::BeamModel& model, fem::Fie
 
 control::StructuralLqrResult control_field_lqr(const fem::BeamModel& model, fem::FieldCost cost,
                                                const fem::FieldCostWeights& weights) {
-  return control::structural_lqr(control_field_system(model),
-                                 control_field_cost(model, cost, weights));
+  control::StructuralLqrResult result = control::structural_lqr(
+      control_field_system(model), control_field_cost(model, cost, weights));
+  require_proven(result.care, "control-field LQR");
+  return result;
 }
 
 }  // namespace beamlqr::studies::detail

@@ -3,6 +3,7 @@
 // control field with a consistent cost.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,8 @@
 namespace beamlqr::studies::detail {
 
 /// Dense n x n matrices alive at the structural LQR's peak (M, K, B, costs, Phi, P, gains, the
-/// kernels and their temporaries), for the memory estimates; bytes per double.
-inline constexpr double kDenseMatricesAtPeak = 40.0;
-inline constexpr double kBytesPerDouble = 8.0;
+/// kernels and their temporaries), for the memory estimates.
+inline constexpr std::uint64_t kDenseMatricesAtPeak = 40;
 
 /// Process CPU time, seconds.
 double cpu_seconds();
@@ -27,12 +27,6 @@ std::string exact_text(double value);
 std::vector<double> grid_with_point(int count, double x0);
 
 Eigen::VectorXd as_vector(const std::vector<double>& values);
-
-/// Refuses a run whose memory estimate exceeds the limit, before anything is allocated.
-/// @throws std::invalid_argument "<where>the run needs about N MiB, above the limit of L MiB
-///         (<advice>)", or naming a limit that is not positive.
-void require_memory(const std::string& where, double estimated_bytes, double limit_bytes,
-                    const std::string& advice);
 
 /// M q'' + K q = M u for a control field u on `model`, with the stiffness factor K = B^T B.
 control::StructuralSystem control_field_system(const fem::BeamModel& model);

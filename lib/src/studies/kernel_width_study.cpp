@@ -8,10 +8,12 @@
 #include "beamlqr/analysis/kernel_profile_metrics.hpp"
 #include "beamlqr/analytic/feedback_kernel_limit.hpp"
 #include "beamlqr/analytic/green_function.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/feedback_kernel.hpp"
 #include "beamlqr/fem/loads.hpp"
 #include "kernel_study_support.hpp"
+#include "proven_solution.hpp"
 
 namespace beamlqr::studies {
 namespace {
@@ -19,7 +21,6 @@ namespace {
 using detail::cpu_seconds;
 using detail::exact_text;
 
-using detail::kBytesPerDouble;
 using detail::kDenseMatricesAtPeak;
 /// The tails are read as K ~ s^(-3/2) exp(-alpha s): a square-root branch point of the symbol.
 constexpr double kBranchPointPower = 1.5;
@@ -41,22 +42,30 @@ KernelShape measure_shape(const Eigen::VectorXd& points, const Eigen::VectorXd& 
   return shape;
 }
 
+// N_tr of the smallest c, which sets the largest analytic table.
+int largest_truncation(const KernelWidthSpec& spec) {
+  double smallest = 1.0;
+  for (const double c : spec.control_weights) smallest = std::min(smallest, c);
+  return spec.control_weights.empty() ? 1 : KernelWidthSpec::truncation(smallest);
+}
+
+ByteCount width_peak(const KernelWidthSpec& spec) {
+  const std::int64_t grid = std::int64_t{spec.grid_points} + 1;  // x0 may be inserted
+  const std::int64_t dofs = 2 * std::int64_t{spec.fem_elements};
+  const std::int64_t profiles = 2 * static_cast<std::int64_t>(spec.control_weights.size());
+  return ByteCount::dense_matrix(grid, dofs) +
+         larger(kDenseMatricesAtPeak * ByteCount::dense_matrix(dofs, dofs),
+                ByteCount::dense_matrix(grid, largest_truncation(spec))) +
+         ByteCount::dense_matrix(grid, profiles);
+}
+
 }  // namespace
 
 int KernelWidthSpec::truncation(double control_weight) {
   return static_cast<int>(std::ceil(4.0 * std::pow(control_weight, -0.125))) + 40;
 }
 
-double KernelWidthSpec::estimated_bytes() const {
-  const double grid = grid_points + 1.0;
-  const double dofs = 2.0 * fem_elements;
-  double smallest = 1.0;
-  for (const double c : control_weights) smallest = std::min(smallest, c);
-  const double modes = control_weights.empty() ? 1.0 : truncation(smallest);
-  return kBytesPerDouble *
-         (grid * dofs + std::max(kDenseMatricesAtPeak * dofs * dofs, grid * modes) +
-          grid * 2.0 * static_cast<double>(control_weights.size()));
-}
+double KernelWidthSpec::estimated_bytes() const { return width_peak(*this).to_double(); }
 
 void KernelWidthSpec::validate() const {
   const std::string where = "kernel width study: ";
@@ -73,8 +82,13 @@ void KernelWidthSpec::validate() const {
           where + "the mesh needs 2.." + std::to_string(kConvergenceMaxElements) +
               " elements, got " + std::to_string(fem_elements));
   require(grid_points >= 3, where + "grid_points must be >= 3, got " + std::to_string(grid_points));
-  detail::require_memory(where, estimated_bytes(), memory_limit_bytes,
-                         "a larger c, a coarser grid or mesh");
+  const AllocationLimit limit =
+      allocation_limit_at_most(memory_limit_bytes, where + "memory_limit_bytes");
+  require_allocation(where + "the FEM basis and kernels on " + std::to_string(grid_points) +
+                         " grid points of a " + std::to_string(fem_elements) +
+                         "-element mesh, and the analytic mode table of N_tr = " +
+                         std::to_string(largest_truncation(*this)) + " modes",
+                     width_peak(*this), limit);
 }
 
 KernelWidthResult run_kernel_width_study(const KernelWidthSpec& spec) {
@@ -118,6 +132,7 @@ KernelWidthResult run_kernel_width_study(const KernelWidthSpec& spec) {
 
     const control::StructuralLqrResult lqr = factorization.solve(
         detail::control_field_cost(model, fem::FieldCost::L2, fem::FieldCostWeights{1.0, 1.0, c}));
+    detail::require_proven(lqr.care, "kernel width study");
     const fem::FemFeedbackKernel kernel = fem::fem_feedback_kernel(model, lqr.displacement_gain);
     result.fem_profiles.col(j) = basis * (at_x0 * kernel.coefficients).transpose();
     sample.fem = measure_shape(result.points, result.fem_profiles.col(j), spec.x0, 0.0);

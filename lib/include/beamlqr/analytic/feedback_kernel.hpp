@@ -45,6 +45,8 @@ struct ModalKernelWeights {
 /// for Velocity and Position only; with alpha = beta = 1/c the delta weights are sqrt(beta)
 /// and 0 (State), sqrt(alpha + beta) and alpha/2 (Energy).
 /// @throws std::invalid_argument if ntr < 1 or c is not finite and positive.
+/// @throws beamlqr::AllocationError if the 3 ntr doubles (weights, regular weights, roots)
+///         exceed beamlqr::allocation_limit().
 [[nodiscard]] ModalKernelWeights feedback_kernel_weights(
     FeedbackKernel kernel, int ntr, CostWeighting cost = CostWeighting::State,
     ModeNormalization normalization = ModeNormalization::UnitL2, double control_weight = 1.0);
@@ -52,6 +54,8 @@ struct ModalKernelWeights {
 /// Mode table T(i, n - 1) = h_n(points_i), n = 1..ntr, with the stable modes of modes.hpp
 /// (accurate for n up to 10^6).
 /// @throws std::invalid_argument if ntr < 1 or a point lies outside [0, 1].
+/// @throws beamlqr::AllocationError if the points.size() x ntr doubles exceed
+///         beamlqr::allocation_limit().
 [[nodiscard]] Eigen::MatrixXd clamped_clamped_mode_table(
     const Eigen::Ref<const Eigen::VectorXd>& points, int ntr,
     ModeNormalization normalization = ModeNormalization::UnitL2);
@@ -59,6 +63,8 @@ struct ModalKernelWeights {
 /// K(x_i, xi_j) = sum_n w_n T_x(i, n) T_xi(j, n) = T_x diag(w) T_xi^T, one matrix product
 /// (use a one-row T_x for the profile K(x0, .)).
 /// @throws std::invalid_argument unless both tables have weights.size() columns.
+/// @throws beamlqr::AllocationError if the result (rows of T_x x rows of T_xi) and Eigen's
+///         temporary T_x diag(w) exceed beamlqr::allocation_limit().
 [[nodiscard]] Eigen::MatrixXd modal_kernel_matrix(
     const Eigen::Ref<const Eigen::MatrixXd>& row_modes,
     const Eigen::Ref<const Eigen::MatrixXd>& column_modes,

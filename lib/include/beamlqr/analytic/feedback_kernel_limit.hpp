@@ -23,6 +23,8 @@ struct FeedbackKernelLimit {
 /// modes; `control_weight` as feedback_kernel_weights.
 /// @throws std::invalid_argument for another kernel, ntr < 1, x0 or a point outside [0, 1],
 ///         or a control weight that is not finite and positive.
+/// @throws beamlqr::AllocationError if the mode table (points x ntr doubles) and the modal
+///         vectors exceed beamlqr::allocation_limit().
 [[nodiscard]] FeedbackKernelLimit feedback_kernel_limit(
     FeedbackKernel kernel, CostWeighting cost, double control_weight, double x0,
     const Eigen::Ref<const Eigen::VectorXd>& points, int ntr);

@@ -21,6 +21,7 @@ namespace beamlqr::analytic {
 
 /// The first `count` roots k_1 < ... < k_count.
 /// @throws std::invalid_argument if count < 1.
+/// @throws beamlqr::AllocationError if the count doubles exceed beamlqr::allocation_limit().
 [[nodiscard]] std::vector<double> clamped_clamped_roots(int count);
 
 /// sigma(k) = (cosh k - cos k) / (sinh k - sin k) (paper eq. 7), evaluated as

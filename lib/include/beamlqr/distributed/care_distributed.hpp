@@ -76,8 +76,19 @@ struct DistributedCareResult {
 /// sign function of the symmetric W = J H (Byers 1987) with pdgetrf/pdgetri, the stable
 /// subspace by least squares (pdgels), and Newton-Kleinman steps (Kleinman 1968) whose
 /// Lyapunov equations are solved by the sign function (Roberts 1971). Collective.
+///
+/// Block size: a grid block larger than 2n, the order of the Hamiltonian (the largest matrix
+/// of the solve), is clamped to 2n - the solve runs on a grid of the same processes with that
+/// block, and P_distributed is copied back onto `grid`. Every block >= 2n leaves each matrix
+/// whole on process (0, 0), so the result is the same; only ScaLAPACK's workspaces, which
+/// grow as (LOCr + NB) NB, stay those of the matrices' size.
+/// Memory: before any matrix of the solve exists, the local parts of the largest process
+/// (11 n x n and 3 2n x 2n matrices, and the root's dense copies) are checked against
+/// beamlqr::allocation_limit(), and each ScaLAPACK workspace before it is allocated.
 /// @throws std::invalid_argument on every process: non-conforming or empty sizes,
-///         non-finite entries, Q or R not symmetric, R not positive definite, bad options.
+///         non-finite entries, Q or R not symmetric, R not positive definite, bad options, a
+///         workspace beyond ScaLAPACK's int length.
+/// @throws beamlqr::AllocationError on every process when an estimate exceeds the limit.
 /// @throws beamlqr::NumericalError on every process when a sign iterate is singular or the
 ///         solution is not finite (no stabilizing solution to working precision).
 [[nodiscard]] DistributedCareResult solve_care_distributed(
@@ -87,10 +98,11 @@ struct DistributedCareResult {
 
 /// As above for A, G = B R^-1 B^T and Q already distributed on one grid (DistributedMatrix,
 /// n x n each), so that no process ever holds a whole matrix; P is returned distributed only
-/// (P_distributed; P and gain stay empty).
+/// (P_distributed; P and gain stay empty). A block larger than 2n is clamped as above: A, G
+/// and Q are copied onto the clamped grid, P back onto theirs.
 /// @throws std::invalid_argument on every process: matrices not n x n or on different grids,
 ///         non-finite entries, G or Q not symmetric, bad options.
-/// @throws beamlqr::NumericalError as above.
+/// @throws beamlqr::AllocationError, beamlqr::NumericalError as above.
 [[nodiscard]] DistributedCareResult solve_care_distributed(
     const DistributedMatrix& A, const DistributedMatrix& G, const DistributedMatrix& Q,
     const DistributedCareOptions& options = {});

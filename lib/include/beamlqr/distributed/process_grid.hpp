@@ -10,7 +10,8 @@
 namespace beamlqr::distributed {
 
 /// An nprow x npcol BLACS grid (row-major) over every process of `comm`, and the square block
-/// size of the block-cyclic matrices on it. Rank 0 of `comm` is process (0, 0), the root of
+/// size of the block-cyclic matrices on it (any size >= 1; solve_care_distributed clamps a
+/// block larger than its largest matrix). Rank 0 of `comm` is process (0, 0), the root of
 /// scatters and gathers. Owns its BLACS context (released on destruction); not copyable.
 /// Collective: every process of `comm` constructs and destroys it with the same arguments.
 /// Example: `ProcessGrid grid(MPI_COMM_WORLD, 2, 2, 64);` on 4 ranks.

@@ -4,6 +4,7 @@
 
 #include <Eigen/SparseCore>
 
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/fem/beam_parameters.hpp"
 
 namespace beamlqr::fem {
@@ -19,6 +20,14 @@ struct GlobalMatrices {
 /// Sums the consistent element matrices of hermite_element.hpp over the N_e equal elements
 /// (the standard direct stiffness assembly, paper Section 3.1).
 /// @throws std::invalid_argument if `parameters` fail validate().
+/// @throws beamlqr::AllocationError if global_matrices_bytes(parameters.elements) exceeds
+///         beamlqr::allocation_limit().
 [[nodiscard]] GlobalMatrices assemble_global_matrices(const BeamParameters& parameters);
+
+/// Peak memory of assemble_global_matrices for `elements` >= 1 elements: the 16 N_e element
+/// entries of M and of K as triplets, the assembled M (12 N_e + 4 entries), and while K is
+/// assembled Eigen's setFromTriplets temporary of all 16 N_e entries with its per-column
+/// counts and the transposed copy it assigns from.
+[[nodiscard]] ByteCount global_matrices_bytes(int elements);
 
 }  // namespace beamlqr::fem

@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/fem/beam_parameters.hpp"
 #include "beamlqr/fem/boundary_condition.hpp"
 
@@ -21,6 +22,8 @@ namespace beamlqr::fem {
 class BeamModel {
  public:
   /// @throws std::invalid_argument if `parameters` fail validate().
+  /// @throws beamlqr::AllocationError, before anything is allocated, if
+  ///         beam_model_bytes(parameters.elements) exceeds beamlqr::allocation_limit().
   explicit BeamModel(const BeamParameters& parameters = {},
                      BoundaryCondition boundary_condition = BoundaryCondition::ClampedClamped);
 
@@ -55,5 +58,15 @@ class BeamModel {
   Eigen::SparseMatrix<double> mass_;
   Eigen::SparseMatrix<double> stiffness_;
 };
+
+/// Peak memory of the BeamModel constructor for `elements` >= 1 elements: the larger of the
+/// assembly (global_matrices_bytes, assembly.hpp) and the restriction to the free DOFs, during
+/// which the global M and K, the DOF index arrays, the selection S (an entry per free DOF) and
+/// its triplets, the free M and, while S K S^T is formed, five sparse temporaries of
+/// nnz(S) + nnz(K) entries are alive: Eigen's conservative sparse product reserves
+/// nnz(lhs) + nnz(rhs) entries for its result and sorts it by a transposed copy, for S K and
+/// for (S K) S^T, whose S^T it evaluates as well. The free DOFs are counted as all 2 (N_e + 1)
+/// (a support removes at most 2 per end): an upper estimate.
+[[nodiscard]] ByteCount beam_model_bytes(int elements);
 
 }  // namespace beamlqr::fem

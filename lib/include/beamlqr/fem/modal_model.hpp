@@ -40,9 +40,18 @@ struct ModalModel {
 /// Dense O(n^3): fine up to a few thousand DOFs.
 /// @throws std::invalid_argument if a mode has no nodal deflection (one pinned-pinned element).
 /// @throws std::invalid_argument unless options.modes is -1 or in 1..free DOFs.
+/// @throws beamlqr::AllocationError, before anything is allocated, if
+///         modal_model_bytes(model.free_dofs(), m) exceeds beamlqr::allocation_limit().
 /// @throws beamlqr::NumericalError if K is not positive definite or the eigensolver fails.
 [[nodiscard]] ModalModel compute_modal_model(const BeamModel& model,
                                              const ModalOptions& options = {});
+
+/// Peak memory of compute_modal_model on `dofs` free DOFs keeping `modes` (1..dofs) modes:
+/// four dense dofs x dofs matrices (K, its Cholesky factor, L^-1 M L^-T, the eigenvectors of
+/// Eigen's SelfAdjointEigenSolver), the dofs x modes shapes, and vectors of dofs entries (the
+/// eigenvalues, the tridiagonal form and its Householder coefficients). The BeamModel itself
+/// is not counted.
+[[nodiscard]] ByteCount modal_model_bytes(Eigen::Index dofs, Eigen::Index modes);
 
 /// Worst-case relative frequency change when every stiffness entry is perturbed by one unit
 /// roundoff, |delta omega_i| / omega_i <= eps |phi_i|^T |K| |phi_i| / (2 phi_i^T K phi_i)

@@ -35,11 +35,18 @@ struct FemValidationSpec {
   std::vector<int> convergence_elements = {5, 10, 20, 40, 80, 160};
   int convergence_modes = 5;  ///< modes whose convergence order is fitted, >= 1
 
+  /// Bytes at the peak: the main mesh's model and dense modal solve (fem::beam_model_bytes,
+  /// fem::modal_model_bytes, counting all 2 (N_e + 1) DOFs as free), then its kept shapes
+  /// alongside the largest convergence mesh's model and solve, and the overlay tables.
+  [[nodiscard]] double estimated_bytes() const;
+
   /// Checks the fields that need no model: parameters (fem::BeamParameters::validate),
   /// parameters.elements and every convergence mesh in 1..kFemMaxElements, a non-empty
   /// convergence list, modes == -1 or >= 1, convergence_modes >= 1. Counts that exceed a
   /// mesh's free DOFs are reported by run_fem_validation_study.
   /// @throws std::invalid_argument naming the first bad field and its value.
+  /// @throws beamlqr::AllocationError (an invalid_argument) if estimated_bytes() exceeds
+  ///         beamlqr::allocation_limit(), naming the meshes.
   void validate() const;
 };
 

@@ -7,6 +7,7 @@
 /// writes this result with that of kernel_width_study.hpp.
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "beamlqr/analytic/feedback_kernel.hpp"
@@ -14,9 +15,6 @@
 
 namespace beamlqr::studies {
 
-/// Default refusal threshold of the memory estimates, bytes (4 GiB, as the command line's
-/// --max-memory).
-inline constexpr double kDefaultMemoryLimitBytes = 4.0 * 1024.0 * 1024.0 * 1024.0;
 /// The structural LQR is dense O(n^3) in the 2 N_e DOFs.
 inline constexpr int kConvergenceMaxElements = 4000;
 
@@ -32,16 +30,21 @@ struct KernelConvergenceSpec {
   /// elements, split at x0).
   int quadrature_points = 4;
   int profile_points = 401;  ///< uniform grid of the written profiles (x0 inserted)
-  double memory_limit_bytes = kDefaultMemoryLimitBytes;
+  /// This run's own memory limit, bytes (> 0): it can lower beamlqr::allocation_limit()
+  /// (core/allocation_budget.hpp), never raise it; +infinity, the default, leaves that alone.
+  double memory_limit_bytes = std::numeric_limits<double>::infinity();
 
   /// Bytes the run needs at its peak: the structural LQR of the finest mesh (about 40 dense
-  /// n x n matrices, n = 2 N_e) or the analytic mode table (error points x N_tr).
+  /// n x n matrices, n = 2 N_e) or the analytic mode table (error points x N_tr doubles).
   [[nodiscard]] double estimated_bytes() const;
 
   /// Non-empty lists, meshes strictly increasing in [2, kConvergenceMaxElements], positions
   /// in (0, 1), 1 <= truncation <= 10^6, 1 <= quadrature_points <= 20, profile_points >= 3,
-  /// estimated_bytes() <= memory_limit_bytes (the message gives the estimate).
+  /// memory_limit_bytes > 0.
   /// @throws std::invalid_argument naming the first bad field and its value.
+  /// @throws beamlqr::AllocationError (an invalid_argument) if estimated_bytes() exceeds the
+  ///         smaller of memory_limit_bytes and beamlqr::allocation_limit(), naming the finest
+  ///         mesh, the mode table and both sizes in GiB.
   void validate() const;
 };
 

@@ -22,8 +22,6 @@ inline constexpr double kKernelMassRadius = 0.05;
 inline constexpr double kKernelFarDistance = 0.25;
 /// The modes are validated up to n = 10^6 (analytic/modes.hpp).
 inline constexpr int kKernelMaxTruncation = 1'000'000;
-/// Largest mode table, grid points x max N_tr doubles (400 MB).
-inline constexpr double kKernelMaxTableEntries = 5e7;
 
 /// The kernels every truncation measures, in the order of KernelTruncation::kernels.
 inline constexpr std::array<analytic::FeedbackKernel, 3> kKernelStudyKernels = {
@@ -37,10 +35,16 @@ struct KernelStudySpec {
   int grid_points = 1001;  ///< uniform grid i / (grid_points - 1) on [0, 1], >= 3
   analytic::CostWeighting cost = analytic::CostWeighting::State;
 
+  /// Bytes at the peak: one mode table (points x max N_tr doubles, points = grid_points + 1
+  /// with x0 inserted) and the modal weights, with every profile of the result (three kernels
+  /// and their regular parts per x0 and N_tr, and G per x0).
+  [[nodiscard]] double estimated_bytes() const;
+
   /// Checks every field: non-empty lists, 1 <= N_tr <= 10^6, 0 < x0 < 1 and no x0 twice
-  /// (each names a profile file), grid_points >= 3,
-  /// grid_points x max N_tr <= kKernelMaxTableEntries.
+  /// (each names a profile file), grid_points >= 3.
   /// @throws std::invalid_argument naming the first bad field and its value.
+  /// @throws beamlqr::AllocationError (an invalid_argument) if estimated_bytes() exceeds
+  ///         beamlqr::allocation_limit(), naming grid_points x max N_tr.
   void validate() const;
 };
 

@@ -6,6 +6,7 @@
 /// (analytic/infinite_beam_kernel.hpp) over many decades of c.
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "beamlqr/analysis/kernel_tail.hpp"
@@ -34,20 +35,23 @@ struct KernelWidthSpec {
   double x0 = 0.5;          ///< in (0, 1)
   int fem_elements = 320;   ///< 2..kConvergenceMaxElements
   int grid_points = 10001;  ///< uniform grid on [0, 1] (x0 inserted), >= 3
-  double memory_limit_bytes = kDefaultMemoryLimitBytes;
+  /// This run's own memory limit, bytes, as KernelConvergenceSpec::memory_limit_bytes.
+  double memory_limit_bytes = std::numeric_limits<double>::infinity();
 
   /// N_tr of the analytic kernel for c: ceil(4 lambda) + 40 modes, past the transition
   /// k ~ lambda by a factor 4, where the neglected weights are O((lambda / k)^12).
   [[nodiscard]] static int truncation(double control_weight);
 
-  /// Bytes at the peak: the FEM basis on the grid (grid x 2 N_e), alive through the sweep,
-  /// with the larger of the structural LQR and the analytic mode table (grid x N_tr of the
-  /// smallest c), and the two profile tables.
+  /// Bytes at the peak: the FEM basis on the grid (grid x 2 N_e doubles), alive through the
+  /// sweep, with the larger of the structural LQR (40 dense 2 N_e x 2 N_e matrices) and the
+  /// analytic mode table (grid x N_tr of the smallest c), and the two profile tables.
   [[nodiscard]] double estimated_bytes() const;
 
   /// @throws std::invalid_argument naming the first bad field: an empty or non-positive c,
-  ///         x0 outside (0, 1), a mesh or grid out of range, or estimated_bytes() above the
-  ///         limit (the message gives the estimate).
+  ///         x0 outside (0, 1), a mesh or grid out of range, memory_limit_bytes <= 0.
+  /// @throws beamlqr::AllocationError (an invalid_argument) if estimated_bytes() exceeds the
+  ///         smaller of memory_limit_bytes and beamlqr::allocation_limit(), naming the grid,
+  ///         the mesh, N_tr and both sizes in GiB.
   void validate() const;
 };
 
