@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "beamlqr/core/error.hpp"
@@ -70,8 +71,14 @@ double parse_number(const std::string& text, const std::string& what) {
     double numerator = 0.0;
     double denominator = 0.0;
     if (parse_double_exactly(text.substr(0, slash), numerator) &&
-        parse_double_exactly(text.substr(slash + 1), denominator) && denominator != 0.0)
-      return numerator / denominator;
+        parse_double_exactly(text.substr(slash + 1), denominator) && denominator != 0.0) {
+      // As a decimal beyond the range is refused, so is a quotient that leaves it.
+      const double quotient = numerator / denominator;
+      require(std::isfinite(quotient), what + ": '" + text + "' overflows the double range");
+      require(quotient != 0.0 || numerator == 0.0,
+              what + ": '" + text + "' underflows the double range to 0");
+      return quotient;
+    }
   }
   throw std::invalid_argument(what + ": '" + text + "' is not a number or a fraction p/q");
 }
@@ -115,16 +122,25 @@ CLI::Validator decimal_integer() {
       "", "decimal integer");
 }
 
-std::vector<int> parse_positive_int_list(const std::string& text, const std::string& what) {
+std::vector<int> parse_int_list(const std::string& text, const std::string& what, int minimum,
+                                int maximum) {
   const std::vector<std::string> parts = split_commas(text);
   require(!parts.empty(), what + ": empty list");
+  std::string range =
+      "an integer in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]";
+  if (maximum == std::numeric_limits<int>::max())
+    range = minimum == 1 ? "a positive integer" : "an integer >= " + std::to_string(minimum);
   std::vector<int> values;
   for (const std::string& part : parts) {
     const int value = parse_decimal_int(part, what);
-    require(value >= 1, what + ": '" + part + "' is not a positive integer");
+    require(value >= minimum && value <= maximum, what + ": '" + part + "' is not " + range);
     values.push_back(value);
   }
   return values;
+}
+
+std::vector<int> parse_positive_int_list(const std::string& text, const std::string& what) {
+  return parse_int_list(text, what, 1, std::numeric_limits<int>::max());
 }
 
 void add_max_memory_option(CLI::App* sub, double& limit_gib) {
@@ -162,7 +178,7 @@ void require_time(double estimate_seconds, double limit_seconds, const std::stri
 void write_summary(io::AtomicOutputDirectory& out, nlohmann::json summary,
                    const ResourceEstimate& estimate) {
   summary["estimate"] = {{"memory_bytes", estimate.memory_bytes}, {"seconds", estimate.seconds}};
-  out.write("summary.json", summary.dump(2) + "\n");
+  out.write_summary(summary.dump(2) + "\n");
 }
 
 CLI::Option* add_damping_option(CLI::App* sub, std::string& model) {

@@ -14,7 +14,8 @@
 namespace beamlqr::cli {
 
 /// Parses a number written as a decimal ("0.25") or an exact fraction ("1/3"); the
-/// fraction is evaluated as one correctly rounded division.
+/// fraction is evaluated as one correctly rounded division. The value is finite, and not 0
+/// unless the text says 0: a decimal or quotient beyond the double range is refused.
 /// @throws std::invalid_argument naming `what` on anything else.
 [[nodiscard]] double parse_number(const std::string& text, const std::string& what);
 
@@ -41,8 +42,14 @@ CLI::Option* add_real_option(CLI::App* sub, const std::string& name, std::option
 /// so "010" reaches the option as 10 and "0x10" is an error.
 [[nodiscard]] CLI::Validator decimal_integer();
 
-/// Parses a comma-separated list of positive integers ("5,10,20").
-/// @throws std::invalid_argument on an empty list, a malformed entry or a value < 1.
+/// Parses a comma-separated list of parse_decimal_int values in [minimum, maximum] ("0,1,2");
+/// the one parser of every integer list option ("1e1", "2.0" and "1/2" are errors).
+/// @throws std::invalid_argument naming `what` on an empty list, a malformed entry or a
+///         value outside the range.
+[[nodiscard]] std::vector<int> parse_int_list(const std::string& text, const std::string& what,
+                                              int minimum, int maximum);
+
+/// parse_int_list of positive integers ("5,10,20").
 [[nodiscard]] std::vector<int> parse_positive_int_list(const std::string& text,
                                                        const std::string& what);
 
@@ -75,7 +82,8 @@ struct ResourceEstimate {
 };
 
 /// Stages `summary`, with the run's estimate as "estimate" {memory_bytes, seconds}, as
-/// summary.json (numbers in shortest round-trip form).
+/// summary.json (numbers in shortest round-trip form), marked as a beamlqr result listing
+/// every file of the run (io::AtomicOutputDirectory::write_summary): the last file staged.
 void write_summary(io::AtomicOutputDirectory& out, nlohmann::json summary,
                    const ResourceEstimate& estimate);
 

@@ -39,24 +39,14 @@ struct LocalityOptions {
   std::string out;
 };
 
-std::vector<int> parse_half_widths(const std::string& text) {
-  std::vector<int> widths;
-  for (const double value : parse_number_list(text, "locality --half-widths")) {
-    require(value >= 0.0 && value <= kMaxHalfWidth && std::floor(value) == value,
-            "locality --half-widths: '" + std::to_string(value) +
-                "' is not a whole number of nodes in [0, " + std::to_string(kMaxHalfWidth) + "]");
-    widths.push_back(static_cast<int>(value));
-  }
-  return widths;
-}
-
 studies::LocalityStudySpec make_spec(const LocalityOptions& options) {
   studies::LocalityStudySpec spec;
   spec.elements = parse_positive_int_list(options.elements, "locality --elements");
   for (const int elements : spec.elements)
     require(elements >= 2,
             "locality --elements: " + std::to_string(elements) + " is below 2 elements");
-  spec.half_widths = parse_half_widths(options.half_widths);
+  spec.half_widths =
+      parse_int_list(options.half_widths, "locality --half-widths", 0, kMaxHalfWidth);
   require(!options.cases_given || !options.cases.empty(),
           "locality --cases: empty list (leave the option out for every case)");
   if (options.cases_given) {

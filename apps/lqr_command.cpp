@@ -22,6 +22,7 @@
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/io/atomic_output_directory.hpp"
 #include "beamlqr/io/csv_table.hpp"
+#include "beamlqr/io/number_format.hpp"
 #include "beamlqr/studies/beam_study.hpp"
 #include "beamlqr/studies/closed_loop_study.hpp"
 #include "beamlqr/studies/lqr_study.hpp"
@@ -58,7 +59,8 @@ struct LqrOptions {
   double horizon = 2.0;
   int samples = 2001;
   std::string normalization = "mass";
-  double saturation = std::numeric_limits<double>::infinity();
+  bool normalization_given = false;
+  std::optional<double> saturation;  // empty: no saturated simulation
   double max_memory_gib = kDefaultMaxMemoryGib;
   double max_time_seconds = kDefaultMaxTimeSeconds;
   bool quiet = false;
@@ -84,7 +86,7 @@ double time_estimate(const LqrOptions &options) {
                                                            : 1.0;
   double seconds = dense_lqr_study_seconds(options.elements, scenario) +
                    response_samples_seconds(options.elements, options.samples);
-  if (std::isfinite(options.saturation))
+  if (options.saturation)
     seconds += saturated_simulation_seconds(options.elements, options.horizon);
   return seconds;
 }
@@ -137,9 +139,10 @@ studies::StudyCost parse_cost(const LqrOptions &options) {
   require(!options.velocity_weight && !options.input_weight,
           "lqr: --q and --r weigh the paper's modal cost; --cost " + options.cost +
               " takes --weights a,b,c");
-  require(options.normalization == "mass",
-          "lqr: --normalization applies to the paper's modal cost only (a field cost does not "
-          "depend on the modes)");
+  require(!options.normalization_given,
+          "lqr: --normalization does not apply to --cost " + options.cost +
+              ": it sets the modes of the paper's modal cost, and a field cost does not depend "
+              "on them");
   auto &field = std::get<studies::FieldCostSpec>(cost);
   if (!options.weights.empty()) {
     const std::vector<double> weights = parse_number_list(options.weights, "lqr --weights");
@@ -167,11 +170,13 @@ studies::LqrStudySpec make_spec(const LqrOptions &options) {
   spec.care.method = parse_method(options.method);
   require(std::isfinite(options.horizon) && options.horizon > 0.0,
           "lqr: --horizon must be positive, got " + std::to_string(options.horizon));
-  require(options.saturation > 0.0,
-          "lqr: --saturation must be positive, got " + std::to_string(options.saturation));
+  // parse_number gives finite values only: an overflow is refused, not "no limit".
+  require(!options.saturation || *options.saturation > 0.0,
+          "lqr: --saturation must be a positive actuator limit, got " +
+              io::format_double(options.saturation.value_or(0.0)));
   spec.response.horizon_s = options.horizon;
   spec.response.samples = options.samples;
-  spec.saturation_limit = options.saturation;
+  spec.saturation_limit = options.saturation.value_or(std::numeric_limits<double>::infinity());
   return spec;
 }
 
@@ -530,9 +535,10 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
       ->transform(decimal_integer())
       ->capture_default_str()
       ->check(CLI::Range(2, 100000));
-  sub->add_option("--normalization", options->normalization,
-                  "modal normalisation of x = (q_m, q_m'): mass | unit-max")
-      ->capture_default_str();
+  CLI::Option *normalization =
+      sub->add_option("--normalization", options->normalization,
+                      "modal normalisation of x = (q_m, q_m') of --cost paper: mass | unit-max")
+          ->capture_default_str();
   add_real_option(sub, "--saturation", options->saturation,
                   "actuator limit (N or N m): also simulate u = sat(-F x) with GSL rk8pd "
                   "over the "
@@ -542,8 +548,9 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
   add_quiet_flag(sub, options->quiet);
   sub->add_option("--out", options->out, "write the CSVs and summary.json into this folder")
       ->required();
-  sub->callback([options, actuators, &chosen] {
+  sub->callback([options, actuators, normalization, &chosen] {
     options->actuators_given = actuators->count() > 0;
+    options->normalization_given = normalization->count() > 0;
     chosen = [options] { run_lqr(*options); };
   });
 }

@@ -1,6 +1,7 @@
 // The output contract of every subcommand (README, "Command line"): bad input is status 2
 // with one line on stderr and the output folder exactly as before; results appear whole
-// (one rename), replace a previous result whole, survive signals and concurrent runs.
+// (one rename), replace a previous result whole (and nothing else: user files, a foreign or
+// linked summary.json), survive signals and concurrent runs.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -42,11 +43,16 @@ std::vector<std::string> listing(const fs::path& dir) {
   return entries;
 }
 
-// A previous result folder: summary.json and one more file.
+// A previous result folder, as beamlqr writes one: roots.csv and summary.json.
 void make_result(const fs::path& dir) {
-  fs::create_directories(dir);
-  std::ofstream(dir / "summary.json") << "{\"study\": \"old\"}\n";
-  std::ofstream(dir / "old.csv") << "x\n1\n";
+  const CommandResult result = run_beamlqr("roots --count 3 --out '" + dir.string() + "'");
+  REQUIRE(result.status == 0);
+}
+
+nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(slurp(path)); }
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
 }
 
 struct BadInput {
@@ -89,6 +95,15 @@ const std::vector<BadInput> kBadInputs = {
     {"lqr --q 0x1p-3", "lqr --q: '0x1p-3' is not a number"},
     {"lqr --r nan", "lqr --r: 'nan' is not a number"},
     {"lqr --saturation inf", "lqr --saturation: 'inf' is not a number"},
+    // A limit that overflows to infinity, or is not positive, is refused, never read as
+    // "no saturated run".
+    {"lqr --saturation 1e999", "lqr --saturation: '1e999' is not a number"},
+    {"lqr --saturation 1e300/1e-300", "lqr --saturation: '1e300/1e-300' overflows"},
+    {"lqr --saturation 1e-300/1e300", "lqr --saturation: '1e-300/1e300' underflows"},
+    {"lqr --saturation nan", "lqr --saturation: 'nan' is not a number"},
+    {"lqr --saturation 0", "lqr: --saturation must be a positive actuator limit"},
+    {"lqr --saturation -1/2", "lqr: --saturation must be a positive actuator limit"},
+    {"lqr --horizon 1e300/1e-300", "lqr --horizon: '1e300/1e-300' overflows"},
     {"lqr --horizon ' 2'", "is not a number"},
     {"lqr --horizon 1e400", "is not a number"},
     {"kernel --max-memory 0x1p3", "kernel --max-memory: '0x1p3' is not a number"},
@@ -100,6 +115,22 @@ const std::vector<BadInput> kBadInputs = {
     {"lqr --scenario distributed --actuators 1.5", "--actuators"},
     {"lqr --scenario distributed --actuators 1/2", "--actuators"},
     {"lqr --cost l2 --q 0.1", "--q"},
+    // --normalization sets the modes of the paper's cost: given with a field cost, even as
+    // its default value, it is a mistake.
+    {"lqr --cost l2 --normalization mass", "--normalization does not apply to --cost l2"},
+    {"lqr --cost energy --normalization mass", "--normalization does not apply to --cost energy"},
+    {"lqr --cost l2 --normalization unit-max", "--normalization does not apply to --cost l2"},
+    // Integer lists are decimal integers too, read by the one list parser.
+    {"locality --half-widths 1e1", "locality --half-widths: '1e1' is not a decimal integer"},
+    {"locality --half-widths 0,2.0", "locality --half-widths: '2.0' is not a decimal integer"},
+    {"locality --half-widths 1/2", "locality --half-widths: '1/2' is not a decimal integer"},
+    {"locality --half-widths 0x2", "locality --half-widths: '0x2' is not a decimal integer"},
+    {"locality --half-widths -1", "locality --half-widths: '-1' is not an integer in [0, "},
+    {"locality --half-widths 0,,1", "locality --half-widths: '' is not a decimal integer"},
+    {"locality --elements 1e2", "locality --elements: '1e2' is not a decimal integer"},
+    {"kernel --ntr 5,1e1", "kernel --ntr: '1e1' is not a decimal integer"},
+    {"fem --convergence 4,8.0", "fem --convergence: '8.0' is not a decimal integer"},
+    {"convergence --elements 10,2e1", "convergence --elements: '2e1' is not a decimal integer"},
     // File names derived from values: two x0 that name one profile file.
     {"kernel --ntr 5 --grid 11 --x0 0.1,1/10", "given twice"},
     {"kernel --ntr 5 --grid 11 --x0 0.1,0.1", "given twice"},
@@ -122,7 +153,7 @@ const std::vector<BadInput> kBadInputs = {
     {"locality --max-memory abc", "--max-memory"},
     {"lqr --elements 400 --max-memory 0.1", "lqr: needs an estimated"},
     {"kernel --grid 100001 --ntr 100 --max-memory 0.1", "kernel: needs an estimated"},
-    {"convergence --width-grid 100000001", "the run needs about"},
+    {"convergence --width-grid 100000001", "on 100000001 grid points of a 320-element mesh"},
     // Every command estimates its time too and refuses a run above --max-time (one hour by
     // default) with the estimate, before computing.
     {"lqr --elements 1000 --max-memory 8 --max-time 600", "lqr: estimated to take about"},
@@ -150,7 +181,8 @@ TEST_CASE("bad input: status 2, one line, the folder as before", "[cli][contract
   fs::remove_all(parent);
 }
 
-TEST_CASE("every summary records the run's time and memory estimates", "[cli][contract]") {
+TEST_CASE("every summary records the run's estimates and lists the run's files",
+          "[cli][contract]") {
   for (const std::string args :
        {"roots --count 3", "kernel --ntr 5 --grid 11 --x0 1/2",
         "fem --elements 8 --convergence 4,8 --convergence-modes 2",
@@ -163,6 +195,15 @@ TEST_CASE("every summary records the run's time and memory estimates", "[cli][co
     const nlohmann::json& estimate = run.summary.at("estimate");
     CHECK(estimate.at("seconds").get<double>() > 0.0);
     CHECK(estimate.at("memory_bytes").get<double>() > 0.0);
+    // The marker lists exactly the files of the folder.
+    CHECK(run.summary.at("beamlqr").at("format").is_number_integer());
+    std::vector<std::string> listed = run.summary.at("beamlqr").at("files");
+    std::vector<std::string> present;
+    for (const fs::directory_entry& entry : fs::directory_iterator(run.dir))
+      present.push_back(entry.path().filename().string());
+    std::sort(listed.begin(), listed.end());
+    std::sort(present.begin(), present.end());
+    CHECK(listed == present);
   }
 }
 
@@ -173,11 +214,134 @@ TEST_CASE("a target that is not a result folder is refused before computing", "[
   fs::create_directories(parent / "odd" / "summary.json");
   std::ofstream(parent / "file") << "not a folder";
   fs::create_symlink("loop", parent / "loop");
-  check_refused({"roots --count 3", "neither empty nor a result folder"}, parent, parent / "user");
-  check_refused({"roots --count 3", "neither empty nor a result folder"}, parent, parent / "odd");
+  check_refused({"roots --count 3", "it has no summary.json"}, parent, parent / "user");
+  check_refused({"roots --count 3", "its summary.json is a folder"}, parent, parent / "odd");
   check_refused({"roots --count 3", "not a folder"}, parent, parent / "file");
   check_refused({"roots --count 3", "output directory"}, parent, parent / "loop" / "x");
   check_refused({"roots --count 3", "output directory"}, parent, parent / (std::string(300, 'n')));
+  fs::remove_all(parent);
+}
+
+namespace {
+
+// A previous result (make_result) changed into a folder that --out must not replace.
+struct ChangedResult {
+  const char* what;
+  void (*change)(const fs::path& dir);
+  const char* message;  // a part of the one stderr line
+};
+
+const std::vector<ChangedResult> kChangedResults = {
+    {"the user's notes beside a result",
+     [](const fs::path& dir) { write_text(dir / "notes.txt", "mine"); },
+     "it holds 'notes.txt', which its summary.json does not list"},
+    {"summary.json a link to a result's summary, the user's notes beside it",
+     [](const fs::path& dir) {
+       fs::rename(dir / "summary.json", dir.parent_path() / "kept.json");
+       fs::create_symlink("../kept.json", dir / "summary.json");
+       write_text(dir / "notes.txt", "mine");
+     },
+     "its summary.json is a symbolic link"},
+    {"a summary of another program",
+     [](const fs::path& dir) { write_text(dir / "summary.json", "{\"study\": \"old\"}\n"); },
+     "its summary.json has no \"beamlqr\" marker"},
+    {"a summary without the marker",
+     [](const fs::path& dir) {
+       nlohmann::json summary = read_json(dir / "summary.json");
+       summary.erase("beamlqr");
+       write_text(dir / "summary.json", summary.dump(2));
+     },
+     "its summary.json has no \"beamlqr\" marker"},
+    {"a marker of a later format",
+     [](const fs::path& dir) {
+       nlohmann::json summary = read_json(dir / "summary.json");
+       summary["beamlqr"]["format"] = summary["beamlqr"]["format"].get<int>() + 1;
+       write_text(dir / "summary.json", summary.dump(2));
+     },
+     "its summary.json is of beamlqr result format"},
+    {"a summary that is not JSON",
+     [](const fs::path& dir) {
+       const std::string text = slurp(dir / "summary.json");
+       write_text(dir / "summary.json", text.substr(0, text.size() / 2));
+     },
+     "its summary.json is not valid JSON"},
+    {"a file the marker does not list",
+     [](const fs::path& dir) {
+       nlohmann::json summary = read_json(dir / "summary.json");
+       summary["beamlqr"]["files"] = {"summary.json"};
+       write_text(dir / "summary.json", summary.dump(2));
+     },
+     "it holds 'roots.csv', which its summary.json does not list"},
+    {"a subfolder",
+     [](const fs::path& dir) {
+       fs::create_directories(dir / "data");
+       write_text(dir / "data" / "mine.csv", "mine");
+     },
+     "it holds a folder 'data'"},
+    {"a summary above the read bound",
+     [](const fs::path& dir) {
+       fs::resize_file(dir / "summary.json", std::uintmax_t{64} * 1024 * 1024 + 1);
+     },
+     "its summary.json is larger than 64 MiB"},
+};
+
+}  // namespace
+
+TEST_CASE("a changed result is refused, naming the reason, and left as it is", "[cli][contract]") {
+  const fs::path parent = fresh_temp_dir("contract-changed");
+  for (const ChangedResult& c : kChangedResults) {
+    CAPTURE(c.what);
+    fs::remove_all(parent);
+    make_result(parent / "out");
+    c.change(parent / "out");
+    check_refused({"roots --count 5", c.message}, parent, parent / "out");
+  }
+  // One check serves every subcommand, before it computes.
+  fs::remove_all(parent);
+  make_result(parent / "out");
+  kChangedResults.front().change(parent / "out");
+  for (const char* run :
+       {"kernel --ntr 5 --grid 11 --x0 1/2", "fem --elements 8 --convergence 4,8",
+        "lqr --elements 4 --horizon 0.01 --samples 11",
+        "locality --elements 4 --cases paper/nodal --half-widths 0",
+        "convergence --elements 4,8 --x0 1/3 --costs l2 --ntr 20 --control-weights 1 "
+        "--width-elements 8 --width-grid 101",
+        "law --lambdas 1,3 --costs l2 --damping none --initial-states equal-amplitude"})
+    check_refused({run, kChangedResults.front().message}, parent, parent / "out");
+  fs::remove_all(parent);
+}
+
+TEST_CASE("an empty folder, a result, part of one or a link to one is replaced",
+          "[cli][contract]") {
+  const fs::path parent = fresh_temp_dir("contract-replaceable");
+  const auto files = [](const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> roots_files{"roots.csv", "summary.json"};
+  fs::create_directories(parent / "empty");
+  REQUIRE(run_beamlqr("roots --count 4 --out '" + (parent / "empty").string() + "'").status == 0);
+  CHECK(files(parent / "empty") == roots_files);
+  // A result whose user removed a file: what is left is the run's own.
+  make_result(parent / "partial");
+  fs::remove(parent / "partial" / "roots.csv");
+  REQUIRE(run_beamlqr("roots --count 4 --out '" + (parent / "partial").string() + "'").status == 0);
+  CHECK(files(parent / "partial") == roots_files);
+  // Another subcommand's result is replaced whole.
+  REQUIRE(
+      run_beamlqr("kernel --ntr 5 --grid 11 --x0 1/2 --out '" + (parent / "other").string() + "'")
+          .status == 0);
+  REQUIRE(run_beamlqr("roots --count 4 --out '" + (parent / "other").string() + "'").status == 0);
+  CHECK(files(parent / "other") == roots_files);
+  // A link to a result: the folder it names is replaced, the link stays.
+  make_result(parent / "real");
+  fs::create_symlink("real", parent / "link");
+  REQUIRE(run_beamlqr("roots --count 4 --out '" + (parent / "link").string() + "'").status == 0);
+  CHECK(fs::is_symlink(fs::symlink_status(parent / "link")));
+  CHECK(read_json(parent / "real" / "summary.json")["count"] == 4);
   fs::remove_all(parent);
 }
 

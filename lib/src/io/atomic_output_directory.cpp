@@ -6,13 +6,18 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
+#include <utility>
 
 #include "beamlqr/core/error.hpp"
 
@@ -44,6 +49,7 @@ namespace {
 using Registration = AtomicOutputDirectory::SignalRegistration;
 
 constexpr std::size_t kMaxNameBytes = 255;  // NAME_MAX of Linux file systems
+constexpr int kMaxJsonDepth = 512;          // far deeper than any summary; bounds the parse
 constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 
 // Live objects the handler sees; more than a handful at once would be a misuse.
@@ -108,6 +114,16 @@ class SignalBlock {
 };
 
 std::string errno_text(int error) { return std::generic_category().message(error); }
+
+// Whether `text` is well-formed UTF-8 (RFC 3629), which nlohmann's serializer checks.
+bool is_utf8(const std::string& text) {
+  try {
+    static_cast<void>(nlohmann::json(text).dump());
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
 
 // `<prefix><pid>-<n>`: the pid of the process that made it, or 0 if the name is not one.
 pid_t staging_owner(const std::string& name) {
@@ -177,6 +193,197 @@ int sync_directory(const fs::path& dir) noexcept {
   return result;
 }
 
+// A summary text, parsed (parse_summary).
+struct SummaryScan {
+  bool object = false;    // the text is a JSON object
+  bool empty = true;      // without members
+  int markers = 0;        // top-level members named kResultMarkerKey
+  std::string repeated;   // a name given twice in one object (JSON-quoted), or empty
+  nlohmann::json marker;  // the value of the last marker; of the rest, nothing is kept
+};
+
+// Why a text is not one JSON value: what() is the reason, with line and column.
+class JsonSyntaxError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses `text` as one strict JSON value (RFC 8259: nlohmann's parser refuses comments,
+// trailing commas, NaN, invalid UTF-8) at most kMaxJsonDepth levels deep. The parser keeps
+// the last of equal names, so names are tracked per object to find a repeated one.
+// @throws JsonSyntaxError where `text` is not one JSON value.
+SummaryScan parse_summary(std::string_view text) {
+  using nlohmann::json;
+  SummaryScan scan;
+  // names[d]: those of the object opened last at depth d. Objects left out of the document
+  // report no end, so each start clears its depth instead.
+  std::vector<std::set<std::string>> names;
+  bool in_marker = false;  // within the value of a top-level kResultMarkerKey
+  const json::parser_callback_t track = [&](int depth, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        names.resize(static_cast<std::size_t>(depth) + 1);
+        names.back().clear();
+        [[fallthrough]];
+      case json::parse_event_t::array_start:
+        if (depth >= kMaxJsonDepth)
+          throw JsonSyntaxError("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        break;
+      case json::parse_event_t::key: {
+        const auto& name = parsed.get_ref<const std::string&>();
+        if (depth == 1) {
+          scan.empty = false;
+          in_marker = name == kResultMarkerKey;
+          if (in_marker) {
+            ++scan.markers;  // counted, not a repeated name
+            return true;
+          }
+        }
+        if (!names[static_cast<std::size_t>(depth) - 1].insert(name).second &&
+            scan.repeated.empty())
+          scan.repeated = parsed.dump();
+        break;
+      }
+      default:
+        break;
+    }
+    return depth != 1 || in_marker;  // keeps the top-level value and the marker only
+  };
+  json document;
+  try {
+    document = json::parse(text.begin(), text.end(), track, /*allow_exceptions=*/true,
+                           /*ignore_comments=*/false);
+  } catch (const json::exception& error) {  // out_of_range: a number beyond double
+    const std::string what = error.what();  // "[json.exception.parse_error.101] parse error..."
+    const std::size_t tag = what.find("] ");
+    std::string reason = tag == std::string::npos ? what : what.substr(tag + 2);
+    // The text last read is quoted raw: dropped when it is not UTF-8, as a message must be.
+    if (!is_utf8(reason)) reason.erase(std::min(reason.find("; last read:"), reason.size()));
+    throw JsonSyntaxError(reason);
+  }
+  scan.object = document.is_object();
+  if (scan.object && scan.markers > 0) scan.marker = std::move(document[kResultMarkerKey]);
+  return scan;
+}
+
+// What is wrong with a marker's value (empty if nothing): it must be {"format":
+// kResultFormat, "files": [names, summary.json among them]}, no other member.
+std::string marker_problem(const nlohmann::json& marker, std::vector<std::string>& files) {
+  const std::string malformed = std::string("its summary.json's \"") + kResultMarkerKey +
+                                "\" member is not {\"format\": " + std::to_string(kResultFormat) +
+                                ", \"files\": [..., \"" + kSummaryFile + "\"]}";
+  if (!marker.is_object()) return malformed;
+  const auto format = marker.find("format");
+  const bool integer = format != marker.end() && format->is_number_integer();
+  if (integer && *format != kResultFormat)
+    return "its summary.json is of beamlqr result format " + format->dump() + ", not format " +
+           std::to_string(kResultFormat);
+  const auto list = marker.find("files");
+  if (!integer || marker.size() != 2 || list == marker.end() || !list->is_array()) return malformed;
+  files.clear();
+  for (const nlohmann::json& name : *list) {
+    if (!name.is_string()) return malformed;
+    files.push_back(name.get<std::string>());
+  }
+  if (std::find(files.begin(), files.end(), kSummaryFile) == files.end()) return malformed;
+  return {};
+}
+
+// Reads the regular file `path` (not through a link, at most kMaxSummaryBytes) into
+// `text`; what kept it from doing so, or empty.
+std::string read_summary_text(const fs::path& path, std::string& text) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int error = errno;
+    return "its summary.json cannot be read: " + errno_text(error);
+  }
+  const std::string too_large =
+      "its summary.json is larger than " + std::to_string(kMaxSummaryBytes >> 20) + " MiB";
+  struct stat info {};
+  std::string problem;
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    problem = "its summary.json is not a regular file";
+  } else if (static_cast<std::uintmax_t>(info.st_size) > kMaxSummaryBytes) {
+    problem = too_large;
+  } else {
+    text.reserve(static_cast<std::size_t>(info.st_size));
+    std::vector<char> chunk(std::size_t{1} << 16);
+    while (problem.empty()) {  // to the end, which may have moved since fstat
+      const ssize_t got = ::read(fd, chunk.data(), chunk.size());
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) problem = "its summary.json cannot be read: " + errno_text(errno);
+      if (got <= 0) break;
+      text.append(chunk.data(), static_cast<std::size_t>(got));
+      if (text.size() > kMaxSummaryBytes) problem = too_large;
+    }
+  }
+  ::close(fd);
+  return problem;
+}
+
+const char* type_name(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory:
+      return "a folder";
+    case fs::file_type::symlink:
+      return "a symbolic link";
+    default:
+      return "not a regular file";
+  }
+}
+
+// Why the existing `dir` (symbolic links resolved) may not be replaced by a result, as the
+// end of a sentence starting with the folder's name; empty if it may be (class comment).
+std::string replace_problem(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(dir, ec);
+  if (status.type() == fs::file_type::not_found) return {};
+  if (ec) return "cannot be read: " + ec.message();
+  if (!fs::is_directory(status)) return "exists and is not a folder";
+  std::vector<std::pair<std::string, fs::file_type>> entries;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::file_type type = it->symlink_status(ec).type();
+    if (!ec) entries.emplace_back(it->path().filename().string(), type);
+  }
+  if (ec) return "cannot be read: " + ec.message();
+  if (entries.empty()) return {};
+
+  const std::string refused = "is neither empty nor a beamlqr result folder: ";
+  const auto summary = std::find_if(entries.begin(), entries.end(),
+                                    [](const auto& e) { return e.first == kSummaryFile; });
+  if (summary == entries.end()) return refused + "it has no summary.json";
+  if (summary->second != fs::file_type::regular)
+    return refused + "its summary.json is " + type_name(summary->second);
+  std::string text;
+  if (std::string problem = read_summary_text(dir / kSummaryFile, text); !problem.empty())
+    return refused + problem;
+  SummaryScan scan;
+  try {
+    scan = parse_summary(text);
+  } catch (const JsonSyntaxError& error) {
+    return refused + "its summary.json is not valid JSON (" + error.what() + ")";
+  }
+  if (scan.markers == 0)
+    return refused + "its summary.json has no \"" + kResultMarkerKey +
+           "\" marker (written by another program, or by a beamlqr older than the marker)";
+  if (scan.markers > 1)
+    return refused + "its summary.json has " + std::to_string(scan.markers) + " \"" +
+           kResultMarkerKey + "\" members";
+  if (!scan.repeated.empty())
+    return refused + "its summary.json has the name " + scan.repeated + " twice in one object";
+  std::vector<std::string> files;
+  if (std::string problem = marker_problem(scan.marker, files); !problem.empty())
+    return refused + problem;
+  for (const auto& [name, type] : entries) {
+    if (type == fs::file_type::directory) return refused + "it holds a folder '" + name + "'";
+    if (std::find(files.begin(), files.end(), name) == files.end())
+      return refused + "it holds '" + name + "', which its summary.json does not list";
+    if (type != fs::file_type::regular)
+      return refused + "its '" + name + "' is " + type_name(type) + ", not a file a run wrote";
+  }
+  return {};
+}
+
 }  // namespace
 
 AtomicOutputDirectory::AtomicOutputDirectory(fs::path dir) : dir_(resolve_target(dir)) {
@@ -195,23 +402,9 @@ AtomicOutputDirectory::AtomicOutputDirectory(fs::path dir) : dir_(resolve_target
     throw OutputError("cannot create output directory '" + dir.string() + "'" +
                       (ec ? ": " + ec.message() : ": '" + parent.string() + "' is not a folder"));
   }
-  const fs::file_status status = fs::symlink_status(dir_, ec);
-  if (fs::exists(status)) {
-    std::string problem;
-    if (!fs::is_directory(status)) {
-      problem = "exists and is not a folder";
-    } else {
-      const bool empty = fs::is_empty(dir_, ec);
-      std::error_code summary_ec;
-      if (ec)
-        problem = "cannot be read: " + ec.message();
-      else if (!empty && !fs::is_regular_file(fs::status(dir_ / "summary.json", summary_ec)))
-        problem = "exists and is neither empty nor a result folder (no summary.json)";
-    }
-    if (!problem.empty()) {
-      discard();
-      throw OutputError("output directory '" + dir.string() + "' " + problem);
-    }
+  if (const std::string problem = replace_problem(dir_); !problem.empty()) {
+    discard();
+    throw OutputError("output directory '" + dir.string() + "' " + problem);
   }
   remove_stale_staging(parent);
 
@@ -241,13 +434,53 @@ AtomicOutputDirectory::~AtomicOutputDirectory() {
 }
 
 void AtomicOutputDirectory::write(const std::string& name, const std::string& contents) {
+  require(name != kSummaryFile, std::string("AtomicOutputDirectory::write: ") + kSummaryFile +
+                                    " is written by write_summary, which marks the result");
+  stage(name, contents);
+}
+
+void AtomicOutputDirectory::write_summary(const std::string& json_object) {
+  const std::string what = "AtomicOutputDirectory::write_summary: ";
+  require(!summary_written_, what + kSummaryFile + " is written twice");
+  SummaryScan scan;
+  try {
+    scan = parse_summary(json_object);
+  } catch (const JsonSyntaxError& error) {
+    throw std::invalid_argument(what + "the summary is not valid JSON (" + error.what() + ")");
+  }
+  require(scan.object, what + "the summary is not a JSON object");
+  require(scan.markers == 0, what + "the summary has a member \"" + kResultMarkerKey +
+                                 "\" of its own, the name of the result marker");
+  // A later run's check would refuse it.
+  require(scan.repeated.empty(),
+          what + "the summary has the name " + scan.repeated + " twice in one object");
+  // The marker as the first member, in the layout of a two-space indented dump (one level
+  // deeper than its own); the caller's text is kept as it is.
+  std::vector<std::string> files = staged_;
+  files.push_back(kSummaryFile);
+  const nlohmann::ordered_json value = {{"format", kResultFormat}, {"files", files}};
+  std::string marker = "\n  " + nlohmann::json(kResultMarkerKey).dump() + ": " + value.dump(2);
+  for (std::size_t line = marker.find('\n', 1); line != std::string::npos;
+       line = marker.find('\n', line + 1))
+    marker.insert(line + 1, "  ");
+  // The text is an object: its first '{' (after white space, or a byte order mark, which
+  // the parser skips) is its own.
+  const std::size_t body = json_object.find('{') + 1;
+  stage(kSummaryFile, json_object.substr(0, body) + marker + (scan.empty ? "\n" : ",") +
+                          json_object.substr(body));
+  summary_written_ = true;
+}
+
+void AtomicOutputDirectory::stage(const std::string& name, const std::string& contents) {
   require(!name.empty() && name.find('/') == std::string::npos &&
               name.find('\0') == std::string::npos && name != "." && name != ".." &&
-              name.size() <= kMaxNameBytes,
+              name.size() <= kMaxNameBytes && is_utf8(name),
           "AtomicOutputDirectory::write: '" + name.substr(0, name.find('\0')) +
               "' is not a plain file name");
   for (const std::string& staged : staged_)
     require(staged != name, "AtomicOutputDirectory::write: '" + name + "' is written twice");
+  require(!summary_written_, "AtomicOutputDirectory::write: '" + name + "' is written after " +
+                                 kSummaryFile + ", whose marker lists the folder's files");
   if (committed_) throw OutputError("AtomicOutputDirectory::write: already committed");
   const fs::path target = staging_ / name;
   // Registered before the file exists, so a signal never leaves it behind.
@@ -270,11 +503,16 @@ void AtomicOutputDirectory::write(const std::string& name, const std::string& co
 
 void AtomicOutputDirectory::commit() {
   if (committed_) return;
+  // The constructor's check, again: a run may take hours, and the user may have put files
+  // into the folder meanwhile.
+  if (const std::string problem = replace_problem(dir_); !problem.empty())
+    throw OutputError("output directory '" + dir_.string() + "' " + problem +
+                      " (it changed during the run; left as it is)");
   if (const int error = sync_directory(staging_); error != 0)
     throw OutputError("cannot flush '" + staging_.string() + "': " + errno_text(error));
   const SignalBlock block;
-  // A new target appears with rename(); an existing one (empty or a result, checked by the
-  // constructor, or the result of a concurrent run) is swapped out in one step.
+  // A new target appears with rename(); an existing one (empty or a result, checked above,
+  // or the result of a concurrent run) is swapped out in one step.
   bool swapped = false;
   for (int attempt = 0;; ++attempt) {
     if (::rename(staging_.c_str(), dir_.c_str()) == 0) break;
