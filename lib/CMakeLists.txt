@@ -23,7 +23,7 @@ function(beamlqr_add_module name)
 endfunction()
 
 beamlqr_add_module(core
-  SOURCES src/core/error.cpp src/core/damping_model.cpp
+  SOURCES src/core/error.cpp src/core/damping_model.cpp src/core/allocation_budget.cpp
   PUBLIC_LIBS Eigen3::Eigen LAPACK::LAPACK)
 # Eigen's dense products, triangular solves and the blocked parts of its LU hand their work
 # to BLAS (OpenBLAS on Debian): 7x faster at the Hamiltonian orders of the beam than Eigen's
@@ -31,9 +31,13 @@ beamlqr_add_module(core
 # translation unit - library, tests, apps, a consumer's - instantiates Eigen the same way.
 target_compile_definitions(beamlqr_core PUBLIC EIGEN_USE_BLAS)
 
+# io reads and writes summary.json with nlohmann-json (header-only). PRIVATE, but a static
+# library's consumers see its PRIVATE targets too: the package config finds it.
+beamlqr_require(nlohmann_json nlohmann-json3-dev 3.10 CONFIG)
 beamlqr_add_module(io
   SOURCES src/io/number_format.cpp src/io/csv_table.cpp src/io/atomic_output_directory.cpp
-  DEPENDS core)
+  DEPENDS core
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)
 
 beamlqr_add_module(analytic
   SOURCES src/analytic/asymptotic_offset_root.cpp src/analytic/spectrum.cpp src/analytic/modes.cpp
@@ -62,6 +66,7 @@ beamlqr_add_module(control
   SOURCES src/control/state_space.cpp src/control/real_schur.cpp src/control/lyapunov.cpp
           src/control/hamiltonian_balancing.cpp src/control/lapack_inverse.cpp
           src/control/care.cpp src/control/closed_loop_lyapunov.cpp src/control/lqr.cpp
+          src/control/riccati_scaling.cpp
           src/control/structural_lqr.cpp
   DEPENDS core
   PRIVATE_LIBS LAPACK::LAPACK)

@@ -16,6 +16,10 @@ function(beamlqr_add_test_executable name)
   endif()
 endfunction()
 
+beamlqr_add_test_executable(core_tests
+  SOURCES core/allocation_budget_test.cpp
+  LIBS beamlqr::core)
+
 beamlqr_add_test_executable(analytic_tests
   SOURCES analytic/spectrum_test.cpp analytic/modes_test.cpp
           analytic/beam_spectra_test.cpp
@@ -51,6 +55,7 @@ include(control/carex.cmake)
 # control itself never depends on fem.
 beamlqr_add_test_executable(control_tests
   SOURCES control/care_test.cpp control/care_reference_test.cpp control/lyapunov_test.cpp
+          control/care_scaling_test.cpp
           control/lqr_test.cpp control/modal_kernel_gains_test.cpp
           control/structural_lqr_test.cpp
   LIBS beamlqr::control beamlqr::studies beamlqr::analytic Boost::headers quadmath
@@ -113,6 +118,13 @@ if(NOT BEAMLQR_SANITIZE)
   set_tests_properties(consumer_find_package PROPERTIES RESOURCE_LOCK beamlqr_build_tree_install
                        TIMEOUT 600)
 endif()
+
+# <beamlqr/beamlqr.hpp> includes every public header but the distributed module's (the rule
+# at its top); the consumer test above compiles it on its own.
+add_test(NAME umbrella_header_includes_all
+  COMMAND ${CMAKE_COMMAND} -DHEADER_ROOT=${PROJECT_SOURCE_DIR}/lib/include
+          -DUMBRELLA=${PROJECT_SOURCE_DIR}/lib/include/beamlqr/beamlqr.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/umbrella_header_test.cmake)
 
 # The report (papers/lqr-decentralization) and the README may only show figures that the
 # reproduce pipeline still makes, and the report must build from the pipeline's data.

@@ -431,7 +431,9 @@ TEST_CASE("solve_care reports a missing stabilizing solution", "[care][errors]")
 // Found by tests/fuzz/care_input_fuzzer: weights and couplings near the ends of the double
 // range (B ~ 1e48, a coupling ~ 1e173, Q ~ 1e150, R = 1e300) whose solution, finite in the
 // balanced and scaled coordinates, overflows in the caller's. It was returned as Success
-// with infinite entries in P and the gain; it must be reported instead.
+// with infinite entries in P and the gain; it must be reported instead: as the overflow, or
+// as the precision limit (scaled to unit size, the entries that decide its stabilizability
+// lie 1e-181 below max |Q| and leave the double range).
 TEST_CASE("solve_care reports a solution that overflows the caller's coordinates",
           "[care][errors]") {
   MatrixXd A(3, 3), B(3, 1), Q(3, 3);
@@ -452,7 +454,8 @@ TEST_CASE("solve_care reports a solution that overflows the caller's coordinates
     CHECK(result.P.allFinite());
     CHECK(result.gain.allFinite());
   } catch (const NumericalError& error) {
-    CHECK_THAT(error.what(), Catch::Matchers::Contains("overflow"));
+    CHECK_THAT(error.what(), Catch::Matchers::Contains("overflow") ||
+                                 Catch::Matchers::Contains("too far apart in scale"));
   }
 }
 

@@ -202,6 +202,12 @@ TEST_CASE("consistent-cost beam: the closed form equals the coupled modal path",
   // different rounding of the two P).
   CHECK(closed.care.condition_estimate >= 0.99 * coupled.care.condition_estimate);
   for (const StructuralLqrResult* result : {&closed, &coupled}) {
+    // CareResult's contract on both paths: Success is proven (a positive margin, both
+    // estimates computed and the forward error within the bound).
+    CHECK(result->care.info == beamlqr::ComputationInfo::Success);
+    CHECK(result->care.stability_margin > 0.0);
+    CHECK(result->care.stability_margin <= -result->care.closed_loop_poles.real().maxCoeff());
+    CHECK(result->care.estimate_status == beamlqr::control::CareEstimateStatus::Estimated);
     CHECK(result->care.relative_residual <= residual_tolerance(problem));
     CHECK(result->care.P == result->care.P.transpose());
     CHECK(result->care.closed_loop_poles.size() == 2 * n);

@@ -9,3 +9,4 @@ endfunction()
 
 beamlqr_add_fuzzer(cli_parser_fuzzer beamlqr_cli_commands)
 beamlqr_add_fuzzer(care_input_fuzzer beamlqr::control)
+beamlqr_add_fuzzer(care_scaling_fuzzer beamlqr::control)

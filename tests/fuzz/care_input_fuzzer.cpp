@@ -2,7 +2,8 @@
 // B (n x m), Q, R and the options, with entries drawn from a table of edge values (0, +-1,
 // tiny, huge, +-DBL_MAX, +-inf, NaN, denormal) or read raw. solve_care may only return, or
 // throw what it documents (std::invalid_argument, beamlqr::NumericalError); a Success must
-// carry a finite P and gain. Anything else, or a sanitizer report, is a finding.
+// carry a finite P and gain, a positive margin and a forward-error estimate within the bound.
+// Anything else, or a sanitizer report, is a finding.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -95,9 +96,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (flags & 4) R = (R * R.transpose() + Eigen::MatrixXd::Identity(m, m)).eval();
   try {
     const beamlqr::control::CareResult result = beamlqr::control::solve_care(A, B, Q, R, options);
-    if (result.info == beamlqr::ComputationInfo::Success &&
-        !(result.P.allFinite() && result.gain.allFinite()))
-      finding("Success with a non-finite P or gain");
+    if (result.info == beamlqr::ComputationInfo::Success) {
+      if (!(result.P.allFinite() && result.gain.allFinite()))
+        finding("Success with a non-finite P or gain");
+      // Success means proven (CareResult::info).
+      if (!(result.stability_margin > 0.0)) finding("Success without a positive margin");
+      if (result.estimate_status != beamlqr::control::CareEstimateStatus::NotRequested &&
+          !(result.forward_error_estimate <= options.max_forward_error))
+        finding("Success with a forward-error estimate above the bound");
+    }
   } catch (const std::invalid_argument&) {
   } catch (const beamlqr::NumericalError&) {
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 #include "beamlqr/control/care_doubling.hpp"
 #include "beamlqr/control/care_sign_function.hpp"
 #include "beamlqr/control/lyapunov.hpp"
+#include "beamlqr/control/riccati_scaling.hpp"
 #include "closed_loop_lyapunov.hpp"
 #include "hamiltonian_balancing.hpp"
 #include "input_checks.hpp"
@@ -23,8 +24,8 @@ using detail::ClosedLoopLyapunov;
 using detail::size_text;
 using Matrix = Eigen::MatrixXd;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
-// Weights with sqrt(||Q|| ||R||) beyond 2^+-32 are rescaled before solving (solve()).
-constexpr int kWeightScaleExponent = 32;
+// The largest relative residual a stalled refinement may call its round-off floor (refine()).
+const double kStallFloor = std::sqrt(kEpsilon);
 
 void require_size(const char* name, const Eigen::Ref<const Matrix>& M, Eigen::Index rows,
                   Eigen::Index cols) {
@@ -44,9 +45,10 @@ struct RiccatiData {
   Eigen::LLT<Matrix> cholesky;
 };
 
-RiccatiData prepare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
-                    const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
-                    const Matrix* N) {
+// Throws std::invalid_argument naming the first problem of the caller's data.
+void check_inputs(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                  const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                  const Matrix* N) {
   const Eigen::Index n = A.rows(), m = B.cols();
   require(n > 0 && A.cols() == n,
           "solve_care: A must be square and non-empty, got " + size_text(A));
@@ -62,6 +64,12 @@ RiccatiData prepare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Ma
   require(N == nullptr || N->allFinite(), "solve_care: N has non-finite entries");
   require_symmetric("Q", Q);
   require_symmetric("R", R);
+}
+
+// The equation of checked data, ready for the methods.
+RiccatiData prepare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                    const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                    const Matrix* N) {
   RiccatiData data;
   const Matrix R_symmetric = (R + R.transpose()) / 2.0;
   data.cholesky.compute(R_symmetric);
@@ -101,10 +109,12 @@ Residual riccati_residual(const Matrix& A, const Matrix& Bt, const Matrix& Q, co
   const Matrix PGP = BtP.transpose() * BtP;
   Residual residual;
   residual.matrix = AtP + AtP.transpose() - PGP + Q;
-  residual.scale = Q.norm() + 2.0 * AtP.norm() + PGP.norm();
-  residual.relative_balanced = residual.matrix.norm() / norm_or_one(residual.scale);
+  // Frobenius norms by Blue's algorithm (Eigen's blueNorm, scaled sums as LAPACK's dlassq):
+  // no square underflows or overflows, so a residual is zero only if every entry is.
+  residual.scale = Q.blueNorm() + 2.0 * AtP.blueNorm() + PGP.blueNorm();
+  residual.relative_balanced = residual.matrix.blueNorm() / norm_or_one(residual.scale);
   const auto original_norm = [&d_inverse](const Matrix& M) {
-    return (d_inverse.asDiagonal() * M * d_inverse.asDiagonal()).norm();
+    return (d_inverse.asDiagonal() * M * d_inverse.asDiagonal()).blueNorm();
   };
   const double original_scale = original_norm(Q) + 2.0 * original_norm(AtP) + original_norm(PGP);
   residual.relative = original_norm(residual.matrix) / norm_or_one(original_scale);
@@ -165,11 +175,24 @@ StabilityProof prove_stability(const Matrix& closed_loop, const ClosedLoopLyapun
   const Matrix T = detail::real_schur(closed_loop, detail::SchurVectors::Skip).schur_form;
   proof.poles = quasi_triangular_eigenvalues<double>(T);
   const double max_real_part = proof.poles.real().maxCoeff();
+  const double rounding = std::sqrt(static_cast<double>(closed_loop.rows())) * kEpsilon * scale;
   if (!(max_real_part < 0.0)) {
+    // The Hamiltonian's eigenvalues split n : n, so a closed loop that is not stable shows
+    // the precision limit when its pole lies within the rounding error of the axis.
+    if (max_real_part <= rounding) {
+      throw NumericalError(
+          "solve_care: no stabilizing solution found to working precision: the closed loop "
+          "A - B F has a pole with real part " +
+          detail::to_text(max_real_part) + ", within its rounding error " +
+          detail::to_text(rounding) + " of the imaginary axis (poles from |lambda| = " +
+          detail::to_text(proof.poles.cwiseAbs().minCoeff()) + " to " +
+          detail::to_text(proof.poles.cwiseAbs().maxCoeff()) +
+          "): the problem's scales are too far apart for double precision to tell, or a mode "
+          "near the axis is not stabilizable by B or not detectable through Q");
+    }
     throw_no_stabilizing_solution("the closed loop A - B F has a pole with real part " +
                                   detail::to_text(max_real_part));
   }
-  const double rounding = std::sqrt(static_cast<double>(closed_loop.rows())) * kEpsilon * scale;
   if (!(max_real_part < -rounding)) {
     proof.margin = -max_real_part - rounding;
     proof.failure = "the closed loop A - B F has a pole with real part " +
@@ -309,7 +332,7 @@ MethodSolution solve_by_doubling(const Matrix& A, const Matrix& G, const Matrix&
 }
 
 double symmetry_defect(const Matrix& P) {
-  return (P - P.transpose()).norm() / norm_or_one(P.norm());
+  return (P - P.transpose()).blueNorm() / norm_or_one(P.blueNorm());
 }
 
 // The equation in balanced coordinates x = D x~: A~ = D^-1 A D, Bt~ = Bt D^-1, Q~ = D Q D,
@@ -353,15 +376,26 @@ MethodSolution solve_by_method(const BalancedEquation& eq, const CareOptions& op
   return solution;
 }
 
+// How the refinement ended: at the round-off floor (the target reached, or a step that
+// gained less than 4-fold or nothing), or short of it (the step limit, or a correction that
+// could not be formed).
+struct Refinement {
+  Residual residual;
+  bool at_floor = false;
+  std::string shortfall;  // why not at the floor
+};
+
 // Newton-Kleinman: (A - G P)^T X + X (A - G P) = -Res(P), P <- P + X (Kleinman 1968),
 // with the operator frozen at the method's P0 (simplified Newton): the steps share one
 // factorization - the Schur method's comes with the Hamiltonian's Schur form - and
 // converge linearly at the rate ~ ||Omega^-1|| ||G|| ||P - P0||, far below the 1/4 of the
-// floor test because P0 is already accurate. Refines P in place; returns its residual.
-Residual refine(const BalancedEquation& eq, MethodSolution& solution, const CareOptions& options,
-                bool converged, Matrix& P, int& steps) {
+// floor test because P0 is already accurate. Refines P in place.
+Refinement refine(const BalancedEquation& eq, MethodSolution& solution, const CareOptions& options,
+                  bool converged, Matrix& P, int& steps) {
   const Eigen::VectorXd d_inverse = eq.d.cwiseInverse();
-  Residual residual = riccati_residual(eq.A, eq.Bt, eq.Q, P, d_inverse);
+  Refinement refinement;
+  Residual& residual = refinement.residual;
+  residual = riccati_residual(eq.A, eq.Bt, eq.Q, P, d_inverse);
   std::optional<ClosedLoopLyapunov>& refinement_operator = solution.closed_loop;
   // The Newton correction X of a P, empty when the operator cannot be formed or solved.
   const auto newton_correction = [&](const Residual& at) -> std::optional<Matrix> {
@@ -378,23 +412,49 @@ Residual refine(const BalancedEquation& eq, MethodSolution& solution, const Care
       return std::nullopt;  // P is not stabilizing enough to refine; the proof decides.
     }
   };
-  for (int step = 0; converged && step < options.max_refinement_steps &&
-                     residual.merit() > options.refinement_target;
-       ++step) {
+  if (!converged) return refinement;
+  for (int step = 0;; ++step) {
+    if (!(residual.merit() > options.refinement_target)) {
+      refinement.at_floor = true;
+      break;
+    }
+    if (step == options.max_refinement_steps) {
+      refinement.shortfall = "the relative residual " + detail::to_text(residual.merit()) +
+                             " is above the refinement target " +
+                             detail::to_text(options.refinement_target) + " after " +
+                             std::to_string(step) + " Newton steps (max_refinement_steps)";
+      break;
+    }
     const std::optional<Matrix> correction = newton_correction(residual);
-    if (!correction) break;
+    if (!correction) {
+      refinement.shortfall = "the Newton correction cannot be formed (relative residual " +
+                             detail::to_text(residual.merit()) + ")";
+      break;
+    }
     const Matrix candidate = P + *correction;
     Residual candidate_residual = riccati_residual(eq.A, eq.Bt, eq.Q, candidate, d_inverse);
-    if (!(candidate_residual.merit() < residual.merit())) break;
+    if (!(candidate_residual.merit() < residual.merit())) {
+      // A step that reduces nothing has met the floor - if the residual is small enough to
+      // be one: a Newton step from a residual r leaves O(kappa r^2) plus rounding, so a
+      // stall above sqrt(eps) is no round-off floor but a correction that does not converge.
+      refinement.at_floor = residual.merit() <= kStallFloor;
+      if (!refinement.at_floor)
+        refinement.shortfall = "a Newton step does not reduce the relative residual " +
+                               detail::to_text(residual.merit());
+      break;
+    }
     // A step that gains less than a factor of 4 has reached the round-off floor, and
     // further steps only cost time.
     const bool at_floor = candidate_residual.merit() > 0.25 * residual.merit();
     P = candidate;
     residual = std::move(candidate_residual);
     ++steps;
-    if (at_floor) break;
+    if (at_floor) {
+      refinement.at_floor = true;
+      break;
+    }
   }
-  return residual;
+  return refinement;
 }
 
 // The closed loop A - B F = D (A~ - G~ P~) D^-1 of the P returned, proved stable with a
@@ -404,7 +464,7 @@ StabilityProof closed_loop_proof(const BalancedEquation& eq, const MethodSolutio
                                  bool converged, const Matrix& P, const Matrix& closed_loop) {
   if (converged) {
     return prove_stability(closed_loop, solution.closed_loop ? &*solution.closed_loop : nullptr,
-                           eq.A.norm() + eq.G.norm() * P.norm());
+                           eq.A.blueNorm() + eq.G.blueNorm() * P.blueNorm());
   }
   StabilityProof proof;
   proof.poles = quasi_triangular_eigenvalues<double>(
@@ -438,12 +498,13 @@ void estimate_errors(const BalancedEquation& eq, const MethodSolution& solution,
       result.estimate_status = CareEstimateStatus::SingularOperator;
     }
   }
-  const double p_norm = norm_or_one(P.norm());
+  const double p_norm = norm_or_one(P.blueNorm());
   result.condition_estimate =
-      sep_inverse * (eq.Q.norm() + 2.0 * eq.A.norm() * p_norm + eq.G.norm() * p_norm * p_norm) /
+      sep_inverse *
+      (eq.Q.blueNorm() + 2.0 * eq.A.blueNorm() * p_norm + eq.G.blueNorm() * p_norm * p_norm) /
       p_norm;
   result.forward_error_estimate =
-      sep_inverse * (residual.matrix.norm() + residual_rounding(residual, P.rows())) / p_norm;
+      sep_inverse * (residual.matrix.blueNorm() + residual_rounding(residual, P.rows())) / p_norm;
 }
 
 // P and the gain F = R^-1 (B^T P + N^T) = L^-T (Bt P + Nt) in the caller's coordinates.
@@ -470,16 +531,34 @@ CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
   // An unconverged iterate is returned as it is, with its status: refining it would hide
   // the iteration limit, and it need not be stabilizing.
   const bool converged = solution.info == ComputationInfo::Success;
-  const Residual residual = refine(eq, solution, options, converged, P, result.refinement_steps);
+  const Refinement refinement =
+      refine(eq, solution, options, converged, P, result.refinement_steps);
+  const Residual& residual = refinement.residual;
 
   const Matrix closed_loop = eq.A - eq.Bt.transpose() * (eq.Bt * P);
   if (!closed_loop.allFinite()) throw_no_stabilizing_solution("the closed loop is not finite");
   StabilityProof proof = closed_loop_proof(eq, solution, converged, P, closed_loop);
   if (options.estimate_condition && converged && std::isfinite(proof.margin))
     estimate_errors(eq, solution, proof, P, closed_loop, residual, result);
-  const bool proved = !converged || proof.proved();
-  result.info = proved ? solution.info : ComputationInfo::NumericalIssue;
-  result.info_detail = proof.failure;
+  result.info = solution.info;
+  // Success is proven: a converged P refined to the round-off floor, its closed loop proved
+  // stable with a margin, and its forward-error estimate (when requested) within bounds.
+  if (converged) {
+    if (!proof.proved()) {
+      result.info = ComputationInfo::NumericalIssue;
+      result.info_detail = proof.failure;
+    } else if (!refinement.at_floor) {
+      result.info = ComputationInfo::NumericalIssue;
+      result.info_detail = "P is not refined to round-off: " + refinement.shortfall;
+    } else if (result.estimate_status != CareEstimateStatus::NotRequested &&
+               !(result.forward_error_estimate <= options.max_forward_error)) {
+      result.info = ComputationInfo::NumericalIssue;
+      result.info_detail =
+          "the forward-error estimate " + detail::to_text(result.forward_error_estimate) +
+          " exceeds options.max_forward_error = " + detail::to_text(options.max_forward_error) +
+          " (condition ~ " + detail::to_text(result.condition_estimate) + ")";
+    }
+  }
   result.closed_loop_poles = std::move(proof.poles);
   result.pole_error_bound = proof.pole_error_bound;
   result.stability_margin = proof.margin;
@@ -491,31 +570,8 @@ CareResult solve_as_configured(const RiccatiData& data, const Matrix* N,
 
 // The requested method and balancing; when they find no stabilizing solution, the default
 // (balanced Schur) decides, so that every option is as robust as the default.
-CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
-                 const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
-                 const Matrix* N, const CareOptions& options) {
-  require(options.method == CareMethod::Schur || options.method == CareMethod::SignFunction ||
-              options.method == CareMethod::Doubling,
-          "solve_care: options.method = " + std::to_string(static_cast<int>(options.method)) +
-              " is not a CareMethod");
-  detail::require_iteration_options("solve_care", options.max_iterations,
-                                    options.max_refinement_steps, options.refinement_target);
-  const RiccatiData data = prepare(A, B, Q, R, N);
-  // X solves the equation with (Q, N, R) iff X / s solves it with (Q, N, R) / s: a power of
-  // two s near sqrt(||Q|| ||R||) brings weights of any magnitude near unit scale, exactly.
-  const double q_norm = Q.cwiseAbs().colwise().sum().maxCoeff();
-  const double r_norm = R.cwiseAbs().colwise().sum().maxCoeff();
-  if (q_norm > 0.0) {
-    const int exponent = static_cast<int>(std::lround((std::log2(q_norm) + std::log2(r_norm)) / 2));
-    if (std::abs(exponent) > kWeightScaleExponent) {
-      const double scale = std::ldexp(1.0, exponent);
-      const Matrix scaled_N = N != nullptr ? Matrix(*N / scale) : Matrix();
-      CareResult result =
-          solve(A, B, Q / scale, R / scale, N != nullptr ? &scaled_N : nullptr, options);
-      result.P *= scale;
-      return result;
-    }
-  }
+CareResult solve_with_fallback(const RiccatiData& data, const Matrix* N,
+                               const CareOptions& options) {
   const bool is_default = options.method == CareMethod::Schur && options.balance;
   CareOptions fallback = options;
   fallback.method = CareMethod::Schur;
@@ -541,6 +597,56 @@ CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matri
   } catch (const NumericalError&) {
   }
   return std::move(*unproved);
+}
+
+// The solution of the scaled equation (riccati_scaling.hpp) in the caller's units: P, the
+// gain, the poles and the margins scale; the relative diagnostics are invariant.
+void unscale(const RiccatiScaling& scaling, CareResult& result) {
+  result.P = scaled_by_power_of_two(result.P, scaling.solution);
+  result.gain = scaled_by_power_of_two(result.gain, scaling.gain());
+  result.closed_loop_poles *= std::ldexp(1.0, scaling.time);
+  result.stability_margin = std::ldexp(result.stability_margin, scaling.time);
+  result.pole_error_bound = std::ldexp(result.pole_error_bound, scaling.time);
+}
+
+// Validates, scales the equation by powers of two to near unit scale (exact), solves it, and
+// returns the solution in the caller's units.
+CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                 const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                 const Matrix* N, const CareOptions& options) {
+  require(options.method == CareMethod::Schur || options.method == CareMethod::SignFunction ||
+              options.method == CareMethod::Doubling,
+          "solve_care: options.method = " + std::to_string(static_cast<int>(options.method)) +
+              " is not a CareMethod");
+  detail::require_iteration_options("solve_care", options.max_iterations,
+                                    options.max_refinement_steps, options.refinement_target);
+  require(options.max_forward_error > 0.0,
+          "solve_care: options.max_forward_error must be positive, got " +
+              detail::to_text(options.max_forward_error));
+  check_inputs(A, B, Q, R, N);
+  const RiccatiScaling scaling = choose_riccati_scaling(A, B, Q, R);
+  const Matrix scaled_N =
+      N != nullptr ? scaled_by_power_of_two(*N, -scaling.cross_weight()) : Matrix();
+  const RiccatiData data =
+      prepare(scaled_by_power_of_two(A, -scaling.time), scaled_by_power_of_two(B, -scaling.input),
+              scaled_by_power_of_two(Q, -scaling.state_weight()),
+              scaled_by_power_of_two(R, -scaling.weight()), N != nullptr ? &scaled_N : nullptr);
+  // The messages of the tests quote rates and norms of the scaled equation.
+  const std::string units = scaling.time == 0 && scaling.solution == 0
+                                ? std::string()
+                                : " [in the scaled equation: rates 2^" +
+                                      std::to_string(-scaling.time) + " and P 2^" +
+                                      std::to_string(-scaling.solution) + " times the caller's]";
+  CareResult result;
+  try {
+    result = solve_with_fallback(data, N != nullptr ? &scaled_N : nullptr, options);
+  } catch (const NumericalError& error) {
+    throw NumericalError(error.what() + units);
+  }
+  if (!result.info_detail.empty()) result.info_detail += units;
+  if (!result.fallback_reason.empty()) result.fallback_reason += units;
+  unscale(scaling, result);
+  return result;
 }
 
 }  // namespace
@@ -581,14 +687,27 @@ std::string CareResult::report() const {
 
 namespace {
 
-// Finite in the balanced and scaled equation, P and the gain can still overflow once the
-// balancing and the weight scaling are undone: that is a failure, never a result (a
-// NumericalError, as a missing stabilizing solution is).
+// A matrix whose largest entry is subnormal has lost its relative precision (entries below
+// eps max|M| may be subnormal harmlessly: their absolute error stays below eps max|M|).
+bool underflows(const Matrix& M) {
+  const double largest = M.cwiseAbs().maxCoeff();
+  return largest > 0.0 && largest < std::numeric_limits<double>::min();
+}
+
+// Finite and normal in the scaled equation, P and the gain can still overflow or underflow
+// once the scaling is undone: that is a failure, never a result (a NumericalError, as a
+// missing stabilizing solution is).
 CareResult representable(CareResult result) {
-  if (!result.P.allFinite() || !result.gain.allFinite())
+  if (!result.P.allFinite() || !result.gain.allFinite() || !result.closed_loop_poles.allFinite())
     throw NumericalError(
         "solve_care: the stabilizing solution overflows the double range in the caller's "
-        "coordinates (P or the gain is not finite): rescale the states, Q or R");
+        "units (P, the gain or a pole is not finite): rescale the states, Q or R");
+  if (underflows(result.P) || underflows(result.gain))
+    throw NumericalError(
+        "solve_care: the stabilizing solution underflows the double range in the caller's "
+        "units (the largest entry of P or of the gain is subnormal, below " +
+        detail::to_text(std::numeric_limits<double>::min()) +
+        "): the precision limit of double; rescale the states, Q or R");
   return result;
 }
 
@@ -615,10 +734,18 @@ double care_relative_residual(const Eigen::Ref<const Eigen::MatrixXd>& A,
                               const Eigen::Ref<const Eigen::MatrixXd>& Q,
                               const Eigen::Ref<const Eigen::MatrixXd>& R,
                               const Eigen::Ref<const Eigen::MatrixXd>& P) {
-  const RiccatiData data = prepare(A, B, Q, R, nullptr);
+  check_inputs(A, B, Q, R, nullptr);
   require(P.rows() == A.rows() && P.cols() == A.rows(),
           "care_relative_residual: P must be " + size_text(A) + ", got " + size_text(P));
-  return riccati_residual(data.A, data.Bt, data.Q, P, Eigen::VectorXd::Ones(A.rows())).relative;
+  // The relative residual is invariant under the exact scaling, which keeps it representable.
+  const RiccatiScaling scaling = choose_riccati_scaling(A, B, Q, R);
+  const RiccatiData data =
+      prepare(scaled_by_power_of_two(A, -scaling.time), scaled_by_power_of_two(B, -scaling.input),
+              scaled_by_power_of_two(Q, -scaling.state_weight()),
+              scaled_by_power_of_two(R, -scaling.weight()), nullptr);
+  return riccati_residual(data.A, data.Bt, data.Q, scaled_by_power_of_two(P, -scaling.solution),
+                          Eigen::VectorXd::Ones(A.rows()))
+      .relative;
 }
 
 }  // namespace beamlqr::control

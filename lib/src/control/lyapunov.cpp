@@ -2,7 +2,9 @@
 
 #include <string>
 
+#include "beamlqr/control/riccati_scaling.hpp"
 #include "hamiltonian_balancing.hpp"
+#include "input_checks.hpp"
 #include "real_schur.hpp"
 #include "text.hpp"
 
@@ -27,19 +29,27 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::Ref<const Eigen::MatrixXd>& A,
               std::to_string(Q.rows()) + " x " + std::to_string(Q.cols()));
   require(A.allFinite(), "solve_lyapunov: A has non-finite entries");
   require(Q.allFinite(), "solve_lyapunov: Q has non-finite entries");
-  // Symmetric to working precision: a defect above a few ulps of ||Q|| is a user error.
-  const double asymmetry = (Q - Q.transpose()).cwiseAbs().maxCoeff();
-  const double tolerance = 16.0 * Eigen::NumTraits<double>::epsilon() * Q.cwiseAbs().maxCoeff();
-  require(asymmetry <= tolerance, "solve_lyapunov: Q is not symmetric (max |Q - Q^T| = " +
-                                      detail::to_text(asymmetry) + ")");
-  // Balanced coordinates x = D x~ (powers of two, exact): A~ = D^-1 A D, Q~ = D Q D,
-  // X = D^-1 X~ D^-1, for the stiff models whose entries span many orders of magnitude.
-  const Eigen::VectorXd d = detail::balance_hamiltonian(A, Eigen::MatrixXd(0, n), Q);
+  detail::require_symmetric("solve_lyapunov", "Q", Q);
+  // The equation is homogeneous: A = 2^t A~, Q = 2^(t + s) Q~ give X = 2^s X~ exactly
+  // (riccati_scaling.hpp without control), so data of any magnitude are solved near unit
+  // scale. Then balanced coordinates x = D x~ (powers of two, exact): A~ = D^-1 A D,
+  // Q~ = D Q D, X = D^-1 X~ D^-1, for the stiff models whose entries span many orders.
+  const RiccatiScaling scaling =
+      choose_riccati_scaling(A, Eigen::MatrixXd(n, 0), Q, Eigen::MatrixXd(0, 0));
+  const Eigen::MatrixXd scaled_a = scaled_by_power_of_two(A, -scaling.time);
+  const Eigen::MatrixXd scaled_q = scaled_by_power_of_two(Q, -scaling.state_weight());
+  const Eigen::VectorXd d = detail::balance_hamiltonian(scaled_a, Eigen::MatrixXd(0, n), scaled_q);
   const Eigen::VectorXd d_inverse = d.cwiseInverse();
-  const Eigen::MatrixXd balanced_q = d.asDiagonal() * Q * d.asDiagonal();
+  const Eigen::MatrixXd balanced_q = d.asDiagonal() * scaled_q * d.asDiagonal();
   const Eigen::MatrixXd balanced_x =
-      make_lyapunov_solver(d_inverse.asDiagonal() * A * d.asDiagonal()).solve(balanced_q);
-  return d_inverse.asDiagonal() * balanced_x * d_inverse.asDiagonal();
+      make_lyapunov_solver(d_inverse.asDiagonal() * scaled_a * d.asDiagonal()).solve(balanced_q);
+  const Eigen::MatrixXd X = scaled_by_power_of_two(
+      d_inverse.asDiagonal() * balanced_x * d_inverse.asDiagonal(), scaling.solution);
+  if (!X.allFinite())
+    throw NumericalError(
+        "solve_lyapunov: the solution overflows the double range in the caller's units "
+        "(rescale A or Q)");
+  return X;
 }
 
 }  // namespace beamlqr::control

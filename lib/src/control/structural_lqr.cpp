@@ -361,7 +361,27 @@ ModalSolution solve_decoupled(const ModalBasis& basis, const ModalProblem& probl
   const double rounding = static_cast<double>(2 * n + 4) * kEpsilon * scale;
   result.forward_error_estimate = sep_inverse * (congruence(residual) + rounding) / p_norm;
   result.symmetry_defect = 0.0;
+  result.estimate_status = std::isfinite(sep_inverse) ? CareEstimateStatus::Estimated
+                                                      : CareEstimateStatus::SingularOperator;
+  // Each mode block [[0, s], [-c, -e]] is stable iff e > 0 and s c > 0, and mode_poles'
+  // formulas (no cancellation) give its poles to a few roundings, 4 eps |lambda|: the margin
+  // proved is the least -Re(lambda) - 4 eps |lambda|.
+  result.stability_margin = std::numeric_limits<double>::infinity();
+  for (const std::complex<double>& pole : result.closed_loop_poles)
+    result.stability_margin =
+        std::min(result.stability_margin, -pole.real() - 4.0 * kEpsilon * std::abs(pole));
+  // Success needs the margin; the closed form is exact to rounding mode by mode (nothing to
+  // refine), and its residual is tested once formed (structural_lqr). The forward-error
+  // estimate is reported but not a criterion here: it is normwise over all modes (the
+  // slowest mode's sep against the fastest mode's rounding), 0.37 at condition 3e18 on a
+  // decoupled problem whose residual is 1.8e-15 and whose modes are each solved to a few eps.
   result.info = ComputationInfo::Success;
+  if (!(result.stability_margin > 0.0)) {
+    result.info = ComputationInfo::NumericalIssue;
+    result.info_detail = "the closed loop is not provably stable: a mode's pole has -Re = " +
+                         to_text(-result.closed_loop_poles.real().maxCoeff()) +
+                         ", not above its rounding";
+  }
   return solution;
 }
 
@@ -566,6 +586,14 @@ StructuralLqrResult StructuralLqrFactorization::solve(const StructuralCost& cost
   result.care.gain << result.displacement_gain, result.velocity_gain;
   result.care.relative_residual =
       nodal_relative_residual(system, cost, nodal_damping, basis, problem, modal.P);
+  // A residual above sqrt(eps) is no rounding of a closed form (solve_care's stall rule).
+  if (result.closed_form && result.care.info == ComputationInfo::Success &&
+      !(result.care.relative_residual <= std::sqrt(kEpsilon))) {
+    result.care.info = ComputationInfo::NumericalIssue;
+    result.care.info_detail = "the nodal relative residual " +
+                              to_text(result.care.relative_residual) +
+                              " of the closed form is not at round-off";
+  }
   return result;
 }
 

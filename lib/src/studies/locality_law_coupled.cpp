@@ -16,6 +16,7 @@
 #include "beamlqr/studies/closed_loop_study.hpp"
 #include "beamlqr/studies/collocated_controller.hpp"
 #include "beamlqr/studies/nodal_gains.hpp"
+#include "proven_solution.hpp"
 
 namespace beamlqr::studies {
 namespace {
@@ -111,6 +112,7 @@ std::vector<CoupledLawPoint> run_coupled_law(const CoupledLawSpec& spec) {
         const LqrProblem& problem = field.problem;
         const control::CareResult lqr =
             control::lqr(problem.A, problem.B, problem.Q, problem.R, spec.care);
+        detail::require_proven(lqr, "locality law coupled check");
         p.care_relative_residual = lqr.relative_residual;
         p.J_lqr = problem.x0.dot(lqr.P * problem.x0);
         const analytic::DecoupledModes modes =

@@ -9,6 +9,7 @@
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/studies/collocated_controller.hpp"
 #include "beamlqr/studies/nodal_gains.hpp"
+#include "proven_solution.hpp"
 
 namespace beamlqr::studies {
 namespace {
@@ -77,6 +78,7 @@ LocalityRow run_case(const LocalityCase& locality_case, int elements,
   const LqrProblem& problem = study.problem;
   const control::CareResult lqr =
       control::lqr(problem.A, problem.B, problem.Q, problem.R, spec.care);
+  detail::require_proven(lqr, "locality study");
   LocalityRow row;
   row.case_name = locality_case.name;
   row.elements = elements;

@@ -11,6 +11,7 @@
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/core/error.hpp"
 #include "overloaded.hpp"
+#include "proven_solution.hpp"
 
 namespace beamlqr::studies {
 namespace {
@@ -120,6 +121,7 @@ LqrStudyResult run_lqr_study(const LqrStudySpec& spec) {
 
   // The optimal controller (paper eqs. 41-42) and its nodal gains (eq. 44).
   result.lqr = control::lqr(problem.A, problem.B, problem.Q, problem.R, spec.care);
+  detail::require_proven(result.lqr, "lqr study");
   lap(result.seconds.care);
   result.J_lqr = problem.x0.dot(result.lqr.P * problem.x0);
   result.lqr_nodal = nodal_gains(result.lqr.gain, study.modal, study.model.mass());

@@ -74,6 +74,13 @@ struct CareOptions {
   /// Fill condition_estimate and forward_error_estimate. The closed loop's stability is
   /// proved whatever this says.
   bool estimate_condition = true;
+  /// Success requires forward_error_estimate <= this when the estimate is computed; a larger
+  /// estimate gives NumericalIssue with P returned (info_detail names both numbers). The
+  /// default, 0.1, is where the first-order estimate stops being an estimate (its neglected
+  /// second-order term is of the order of its square); an application that needs d correct
+  /// digits sets 10^-d. Ill-conditioned but correctly solved problems sit below it (CAREX 2.3
+  /// to 4.4: estimates 2e-6 to 1.3e-2 at condition numbers 1e10 to 3e16).
+  double max_forward_error = 0.1;
 };
 
 /// Solution and diagnostics. Starts as a failure (info = NumericalIssue, NaN numbers).
@@ -121,9 +128,12 @@ struct CareResult {
   /// Empty, or the NumericalError message of the requested method or balancing, which found
   /// no stabilizing solution: P then comes from the balanced Schur method (method = Schur).
   std::string fallback_reason;
-  /// Success; NoConvergence: the iteration limit was hit (P is the last iterate); or
-  /// NumericalIssue: every computed closed-loop pole has Re < 0 but stability_margin <= 0,
-  /// P is returned but not proved stabilizing (info_detail says which test failed).
+  /// Success means proven: P was refined to the round-off floor (the refinement target met,
+  /// or a step gaining less than 4-fold, or a stall below sqrt(eps)), the closed loop was
+  /// proved stable with stability_margin > 0, and forward_error_estimate, when estimated, is
+  /// at most CareOptions::max_forward_error. NoConvergence: the iteration limit was hit (P is
+  /// the last iterate). NumericalIssue: every computed closed-loop pole has Re < 0 but one of
+  /// the three tests failed; P is returned, info_detail says which test and with what numbers.
   ComputationInfo info = ComputationInfo::NumericalIssue;
   std::string info_detail;  ///< empty with Success
 
@@ -132,14 +142,18 @@ struct CareResult {
 };
 
 /// Stabilizing solution of A^T P + P A - P B R^-1 B^T P + Q = 0 (Laub 1979; paper eq. 42).
-/// Balances the Hamiltonian (CareOptions::balance), solves with CareOptions::method, refines
-/// by Newton-Kleinman (Kleinman 1968) until the residual reaches round-off, proves the
-/// closed loop stable with a margin (CareResult::stability_margin), and reports the
-/// diagnostics of CareResult.
-/// Q may be indefinite: Q >= 0 (with (A, B) stabilizable and (Q, A) detectable) is
-/// sufficient for a stabilizing solution, not necessary; what the solution needs is a
-/// Hamiltonian without eigenvalues on the imaginary axis whose stable subspace is a graph,
-/// and that is what the methods test. (Up to version 0.1 an indefinite Q was rejected.)
+/// First scales the equation by powers of two to near unit scale (riccati_scaling.hpp: exact,
+/// and equivariant, so data scaled by 2^k anywhere in the double range give exactly the
+/// scaled solution, or a NumericalError naming the precision limit when P or the gain leaves
+/// the normal range). Every norm of the residual and of the tests is computed without
+/// squares that could underflow or overflow (Blue's algorithm), so a zero residual is an
+/// exact one. Then balances the Hamiltonian (CareOptions::balance), solves with
+/// CareOptions::method, refines by Newton-Kleinman (Kleinman 1968) until the residual reaches
+/// round-off, proves the closed loop stable with a margin (CareResult::stability_margin), and
+/// reports the diagnostics of CareResult. Q may be indefinite: Q >= 0 (with (A, B) stabilizable and
+/// (Q, A) detectable) is sufficient for a stabilizing solution, not necessary; what the solution
+/// needs is a Hamiltonian without eigenvalues on the imaginary axis whose stable subspace is a
+/// graph, and that is what the methods test. (Up to version 0.1 an indefinite Q was rejected.)
 /// @throws std::invalid_argument on non-conforming or empty sizes, non-finite entries, Q or
 ///         R not symmetric, R not positive definite, or invalid options (an out-of-range
 ///         method among them), naming the problem and the values.

@@ -52,7 +52,11 @@ struct StructuralLqrResult {
   /// condition governs the accuracy of P; the nodal form's own (1e12-1e16 on the beam at
   /// 40-160 elements) only measures how badly that form is scaled. Closed form:
   /// symmetry_defect = 0, iterations = refinement_steps = 0, pole_error_bound NaN, method
-  /// not used.
+  /// not used; stability_margin the least -Re(pole) - 4 eps |pole| of the exact 2x2 poles,
+  /// estimate_status Estimated, and info Success only with a positive margin and a nodal
+  /// relative residual at most sqrt(eps) (nothing to refine; the normwise forward-error
+  /// estimate over all modes is reported, not tested: it can exceed 0.1 on a decoupled
+  /// problem solved mode by mode to a few eps), NumericalIssue with info_detail otherwise.
   CareResult care;
   Eigen::MatrixXd displacement_gain;  ///< F_1, m x n
   Eigen::MatrixXd velocity_gain;      ///< F_2, m x n
