@@ -8,7 +8,9 @@
 set(module_sources
   src/module.cpp src/array_arguments.cpp src/analytic_options.cpp src/care_bindings.cpp
   src/lyapunov_bindings.cpp src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp
-  src/damping_bindings.cpp src/locality_law_bindings.cpp)
+  src/damping_bindings.cpp src/locality_law_bindings.cpp src/study_options.cpp
+  src/study_setup_bindings.cpp src/lqr_study_bindings.cpp src/locality_study_bindings.cpp
+  src/convergence_bindings.cpp src/fem_validation_bindings.cpp)
 pybind11_add_module(beamlqr_python NO_EXTRAS ${module_sources})
 # The import name is `beamlqr`; the target is not, so that it cannot clash with the library's.
 set_target_properties(beamlqr_python PROPERTIES OUTPUT_NAME beamlqr)
@@ -40,17 +42,23 @@ endif()
 # The Python tests run under the module's interpreter (unittest, the standard library), one
 # CTest test per file, against the module in the build tree.
 set(module_path "PYTHONPATH=$<TARGET_FILE_DIR:beamlqr_python>")
+set(test_environment "${module_path}" OPENBLAS_NUM_THREADS=1)
+# test_lqr_study compares the study with the command line's summary.json when it is built.
+if(TARGET beamlqr_cli)
+  list(APPEND test_environment "BEAMLQR_CLI=$<TARGET_FILE:beamlqr_cli>")
+endif()
 foreach(test_module test_care test_errors test_scipy_agreement test_analytic test_fem
-                    test_studies test_locality_law test_stub)
+                    test_studies test_locality_law test_lqr_study test_locality_study
+                    test_convergence_study test_fem_validation test_stub)
   add_test(NAME python:${test_module}
            COMMAND ${Python3_EXECUTABLE} -B -m unittest -v ${test_module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python:${test_module} PROPERTIES
-    ENVIRONMENT "${module_path};OPENBLAS_NUM_THREADS=1")
+    ENVIRONMENT "${test_environment}")
 endforeach()
 
 # The README's examples, each run from an installed copy (tests/run_readme_example.cmake).
-foreach(example readme_example readme_locality_example)
+foreach(example readme_example readme_locality_example readme_study_example)
   string(REPLACE "_" "-" work_dir ${example})
   add_test(NAME python:${example}
     COMMAND ${CMAKE_COMMAND}

@@ -1,4 +1,4 @@
-// solve_care, lqr and their result (beamlqr/control/care.hpp, lqr.hpp).
+// solve_care, lqr, their options and result (beamlqr/control/care.hpp, lqr.hpp).
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
@@ -10,7 +10,7 @@
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/control/lqr.hpp"
 #include "bindings.hpp"
-#include "option_names.hpp"
+#include "study_options.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -18,7 +18,6 @@ using namespace pybind11::literals;
 namespace beamlqr::python {
 namespace {
 
-using control::CareMethod;
 using control::CareOptions;
 using control::CareResult;
 
@@ -48,10 +47,7 @@ CareOptions care_options(const std::string& method, bool balance, int max_iterat
                          int max_refinement_steps, double refinement_target,
                          bool estimate_condition) {
   CareOptions options;
-  options.method = parse_option<CareMethod>(method, "method",
-                                            {{"schur", CareMethod::Schur},
-                                             {"sign-function", CareMethod::SignFunction},
-                                             {"doubling", CareMethod::Doubling}});
+  options.method = parse_care_method(method);
   options.balance = balance;
   options.max_iterations = max_iterations;
   options.max_refinement_steps = max_refinement_steps;
@@ -66,6 +62,15 @@ CareResult solve(const CareProblem& problem, const CareOptions& options) {
              ? control::solve_care(problem.A, problem.B, problem.Q, problem.R, problem.N, options)
              : control::solve_care(problem.A, problem.B, problem.Q, problem.R, options);
 }
+
+constexpr const char* kCareOptionsDoc =
+    R"doc(The options of solve_care as a value, for the study specs (LqrStudySpec.care, ...).
+
+method: 'schur' (default), 'sign-function' or 'doubling'; balance: symplectic balancing by
+powers of two; max_iterations: sign or doubling steps; max_refinement_steps: Newton-Kleinman
+steps at most; refinement_target: refine while the relative residual exceeds it;
+estimate_condition: fill condition_estimate and forward_error_estimate. The defaults are
+the C++ CareOptions'. Raises ValueError on an unknown method.)doc";
 
 constexpr const char* kCareResultDoc =
     "Solution and diagnostics of solve_care (beamlqr::control::CareResult). Arrays are "
@@ -112,6 +117,24 @@ Raises as solve_care, and beamlqr.NumericalError when solve_care's info is not '
 }  // namespace
 
 void bind_care(py::module_& module) {
+  const CareOptions defaults;
+  py::class_<CareOptions>(module, "CareOptions", kCareOptionsDoc)
+      .def(py::init(&care_options), py::kw_only(), "method"_a = to_string(defaults.method),
+           py::arg("balance").noconvert() = defaults.balance,
+           "max_iterations"_a = defaults.max_iterations,
+           "max_refinement_steps"_a = defaults.max_refinement_steps,
+           "refinement_target"_a = defaults.refinement_target,
+           py::arg("estimate_condition").noconvert() = defaults.estimate_condition)
+      .def_property(
+          "method", [](const CareOptions& o) { return std::string(to_string(o.method)); },
+          [](CareOptions& o, const std::string& method) { o.method = parse_care_method(method); },
+          "'schur', 'sign-function' or 'doubling'.")
+      .def_readwrite("balance", &CareOptions::balance)
+      .def_readwrite("max_iterations", &CareOptions::max_iterations)
+      .def_readwrite("max_refinement_steps", &CareOptions::max_refinement_steps)
+      .def_readwrite("refinement_target", &CareOptions::refinement_target)
+      .def_readwrite("estimate_condition", &CareOptions::estimate_condition);
+
   py::class_<CareResult>(module, "CareResult", kCareResultDoc)
       .def_readonly("P", &CareResult::P, "Stabilizing solution, exactly symmetric (n x n).")
       .def_readonly("gain", &CareResult::gain, "F = R^-1 (B^T P + N^T) (m x n); u = -F x.")
@@ -175,7 +198,7 @@ void bind_care(py::module_& module) {
                                            refinement_target, estimate_condition));
       },
       kSolveCareDoc, "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(), py::kw_only(),
-      "method"_a = "schur", py::arg("balance").noconvert() = true,
+      "method"_a = to_string(CareOptions{}.method), py::arg("balance").noconvert() = true,
       "max_iterations"_a = CareOptions{}.max_iterations,
       "max_refinement_steps"_a = CareOptions{}.max_refinement_steps,
       "refinement_target"_a = CareOptions{}.refinement_target,

@@ -6,14 +6,16 @@
 #include <pybind11/stl.h>
 
 #include <string>
+#include <vector>
 
 #include "array_arguments.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/beam_parameters.hpp"
 #include "beamlqr/fem/boundary_condition.hpp"
+#include "beamlqr/fem/convergence.hpp"
 #include "beamlqr/fem/modal_model.hpp"
 #include "bindings.hpp"
-#include "option_names.hpp"
+#include "study_options.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -24,13 +26,6 @@ namespace {
 using fem::BeamModel;
 using fem::BeamParameters;
 using fem::ModalModel;
-
-fem::ModeNormalization shape_normalization(const std::string& name) {
-  return parse_option<fem::ModeNormalization>(
-      name, "normalization",
-      {{"mass-normalized", fem::ModeNormalization::MassNormalized},
-       {"unit-maximum", fem::ModeNormalization::UnitMaximum}});
-}
 
 std::string parameters_repr(const BeamParameters& p) {
   return "BeamParameters(length=" + py::repr(py::float_(p.length)).cast<std::string>() +
@@ -133,11 +128,26 @@ void bind_fem(py::module_& module) {
   module.def(
       "compute_modal_model",
       [](const BeamModel& model, int modes, const std::string& normalization) {
-        const fem::ModalOptions options{modes, shape_normalization(normalization)};
+        const fem::ModalOptions options{modes, parse_mode_normalization(normalization)};
         const py::gil_scoped_release release;
         return fem::compute_modal_model(model, options);
       },
-      kModalModelDoc, "model"_a, "modes"_a = -1, "normalization"_a = "mass-normalized");
+      kModalModelDoc, "model"_a, "modes"_a = -1,
+      "normalization"_a = mode_normalization_name(fem::ModeNormalization::MassNormalized));
+
+  module.def(
+      "fitted_convergence_order",
+      [](py::object element_lengths, py::object errors) {
+        const Eigen::VectorXd h = vector_argument(element_lengths, "element_lengths");
+        const Eigen::VectorXd e = vector_argument(errors, "errors");
+        return fem::fitted_convergence_order(std::vector<double>(h.data(), h.data() + h.size()),
+                                             std::vector<double>(e.data(), e.data() + e.size()));
+      },
+      "Least-squares slope p of log(error) against log(element length), error ~ C h^p: the "
+      "observed order of convergence (Roache 1998, ch. 5); Hermite elements give p = 4 for "
+      "the frequencies.\n\nRaises ValueError on fewer than two points, sizes that differ, a "
+      "non-positive or non-finite value, or all element lengths equal.",
+      "element_lengths"_a, "errors"_a);
 
   module.def("frequency_rounding_bound", &fem::frequency_rounding_bound,
              "Worst-case relative frequency change when every stiffness entry is perturbed by "
