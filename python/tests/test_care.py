@@ -97,6 +97,41 @@ class SolveCareTest(unittest.TestCase):
         self.assertGreater(beamlqr.care_relative_residual(A, B, Q, R, np.eye(2)), 0.1)
 
 
+class ScalingTest(unittest.TestCase):
+    """The CARE is homogeneous: scaled data give the scaled solution, or a named refusal."""
+
+    def test_every_scaling_of_the_data_gives_the_scaled_solution(self):
+        A, B, Q, R = double_integrator()
+        base = beamlqr.solve_care(A, B, Q, R)
+        # All four by 2^k leaves P unchanged; Q and R by 2^k scale it by 2^k. Multiples of
+        # 64 are the solver's scaling quantum: the scaled equation is then bit-identical.
+        for k in range(-960, 961, 64):
+            c = math.ldexp(1.0, k)
+            same = beamlqr.solve_care(c * A, c * B, c * Q, c * R)
+            self.assertEqual(same.info, "success")
+            np.testing.assert_array_equal(same.P, base.P)
+            weighted = beamlqr.solve_care(A, B, c * Q, c * R)
+            self.assertEqual(weighted.info, "success")
+            np.testing.assert_array_equal(weighted.P, c * base.P)
+
+    def test_tiny_weights_are_solved_not_taken_for_a_zero_residual(self):
+        A = np.array([[0.0, 1.0], [-2.0, -0.1]])
+        B = np.array([[0.0], [1.0]])
+        result = beamlqr.solve_care(A, B, 1e-170 * np.eye(2), np.array([[1e170]]))
+        self.assertEqual(result.info, "success")
+        # The control term is 1e-340 relative: P is 1e-170 times the Lyapunov solution.
+        expected = 1e-170 * beamlqr.solve_lyapunov(A, np.eye(2))
+        self.assertLessEqual(np.max(np.abs(result.P - expected)) / np.max(np.abs(expected)),
+                             1e3 * np.finfo(float).eps)
+
+    def test_a_precision_limit_is_named_not_taken_for_unstabilizability(self):
+        A = np.array([[0.0, 1.0], [-2.0, -0.1]])
+        B = np.array([[0.0], [1.0]])
+        with self.assertRaises(beamlqr.NumericalError) as caught:
+            beamlqr.solve_care(A, B, 1e50 * np.eye(2), np.eye(1))
+        self.assertIn("working precision", str(caught.exception))
+
+
 class LqrTest(unittest.TestCase):
     def test_python_control_order_and_conventions(self):
         A, B, Q, R = double_integrator()

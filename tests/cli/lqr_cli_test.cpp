@@ -1,4 +1,4 @@
-// `beamlqr lqr`: the real binary, its summary keys, the residual target, agreement
+// `beamlqr lqr`: the real binary, its summary keys, the residual target, agreement
 // of the two CARE methods on J, and the error contract (exit 2, one stderr line, no output).
 // J = x0^T P x0 itself is checked against an independent Lyapunov evaluation of the LQR gain
 // in tests/control/lqr_test.cpp. The Section 3.4 studies (point, collocated, distributed
@@ -24,7 +24,7 @@ TEST_CASE("beamlqr lqr writes J and the CARE diagnostics", "[cli]") {
   CHECK(run.summary["J"].get<double>() > 0.0);
   CHECK(run.summary["closed_loop_max_real"].get<double>() < 0.0);
   const nlohmann::json& are = run.summary["are"];
-  CHECK(are["relative_residual"].get<double>() <= 1e-14);  // the target
+  CHECK(are["relative_residual"].get<double>() <= 1e-14);  // the residual target
   CHECK(are["seconds"].get<double>() >= 0.0);
   CHECK(are["method"] == "schur");
   CHECK(are["iterations"].get<int>() >= 0);
@@ -54,6 +54,31 @@ TEST_CASE("beamlqr lqr rejects bad input with one line and no output", "[cli]") 
     CHECK(result.status == 2);
     CHECK(line_count(result.err) == 1);
     CHECK_FALSE(fs::exists(out / "summary.json"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("beamlqr lqr with extreme weights writes no unproven J", "[cli][scaling]") {
+  // Weights 1e-300 against 1e300: the energy-cost P underflows the double range. It used to
+  // exit 0 with "success", a relative residual of 0.22 and J = 3e-16 against a Lyapunov
+  // cost of 1e-302; now the run fails numerically, naming the limit, and writes nothing.
+  const fs::path dir = fresh_temp_dir("lqr-extreme");
+  const fs::path out = dir / "out";
+  for (const std::string& weights : {"1e-300,1e-300,1e300", "1e300,1e300,1e-300"}) {
+    const auto result = run_beamlqr("lqr --elements 10 --cost energy --layout field --weights " +
+                                    weights + " --out '" + out.string() + "'");
+    CAPTURE(weights, result.err);
+    if (result.status == 0) {
+      // A success must be a proven one, with a J that its Lyapunov cost confirms.
+      const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+      CHECK(summary["are"]["info"] == "success");
+      CHECK(summary["are"]["forward_error_estimate"].get<double>() <= 0.1);
+      fs::remove_all(out);
+    } else {
+      CHECK(result.status == 1);
+      CHECK(line_count(result.err) == 1);
+      CHECK_FALSE(fs::exists(out));
+    }
   }
   fs::remove_all(dir);
 }
