@@ -69,7 +69,7 @@ struct LqrOptions {
 
 // Bytes at the peak: the dense LQR, and the closed, open and saturated responses (states,
 // inputs and nodal deflection at every sample) with their CSVs of ~20 columns.
-double memory_estimate(const LqrOptions &options) {
+double memory_estimate(const LqrOptions& options) {
   const double states = 4.0 * (options.elements + 1);
   const double nodes = options.elements + 1.0;
   constexpr double kResponses = 3.0;
@@ -80,7 +80,7 @@ double memory_estimate(const LqrOptions &options) {
 }
 
 // Seconds on one core: the dense study, its response samples and the saturated simulation.
-double time_estimate(const LqrOptions &options) {
+double time_estimate(const LqrOptions& options) {
   const double scenario = options.scenario == "collocated" ? kCollocatedScenarioTime
                           : options.scenario == "point"    ? kPointScenarioTime
                                                            : 1.0;
@@ -91,7 +91,7 @@ double time_estimate(const LqrOptions &options) {
   return seconds;
 }
 
-control::CareMethod parse_method(const std::string &text) {
+control::CareMethod parse_method(const std::string& text) {
   if (text == "schur") return control::CareMethod::Schur;
   if (text == "sign-function") return control::CareMethod::SignFunction;
   if (text == "doubling") return control::CareMethod::Doubling;
@@ -99,7 +99,7 @@ control::CareMethod parse_method(const std::string &text) {
                               "' (expected 'schur', 'sign-function' or 'doubling')");
 }
 
-fem::ModeNormalization parse_normalization(const std::string &text) {
+fem::ModeNormalization parse_normalization(const std::string& text) {
   if (text == "mass") return fem::ModeNormalization::MassNormalized;
   if (text == "unit-max") return fem::ModeNormalization::UnitMaximum;
   throw std::invalid_argument("lqr: unknown --normalization '" + text +
@@ -107,7 +107,7 @@ fem::ModeNormalization parse_normalization(const std::string &text) {
 }
 
 // The layout: the scenario's (nodal loads, or point forces), or --layout where it agrees.
-studies::ActuatorLayout parse_layout(const LqrOptions &options, bool point_scenario) {
+studies::ActuatorLayout parse_layout(const LqrOptions& options, bool point_scenario) {
   const std::string name =
       options.layout.empty() ? (point_scenario ? "point" : "nodal") : options.layout;
   const bool point_layout = name == "point";
@@ -120,12 +120,12 @@ studies::ActuatorLayout parse_layout(const LqrOptions &options, bool point_scena
   return studies::PointForces{parse_number_list(options.actuators, "lqr --actuators")};
 }
 
-studies::StudyCost parse_cost(const LqrOptions &options) {
+studies::StudyCost parse_cost(const LqrOptions& options) {
   studies::StudyCost cost = studies::parse_study_cost(options.cost);
-  if (auto *paper = std::get_if<studies::ModalWeightCost>(&cost)) {
+  if (auto* paper = std::get_if<studies::ModalWeightCost>(&cost)) {
     require(options.weights.empty(),
             "lqr: --weights applies to --cost l2 or energy; the paper's cost takes --q and --r");
-    for (const auto &[weight, name] :
+    for (const auto& [weight, name] :
          {std::pair{options.velocity_weight, "--q"}, std::pair{options.input_weight, "--r"}}) {
       require(!weight || (std::isfinite(*weight) && *weight > 0.0),
               std::string("lqr: ") + name + " must be a positive number, got " +
@@ -143,7 +143,7 @@ studies::StudyCost parse_cost(const LqrOptions &options) {
           "lqr: --normalization does not apply to --cost " + options.cost +
               ": it sets the modes of the paper's modal cost, and a field cost does not depend "
               "on them");
-  auto &field = std::get<studies::FieldCostSpec>(cost);
+  auto& field = std::get<studies::FieldCostSpec>(cost);
   if (!options.weights.empty()) {
     const std::vector<double> weights = parse_number_list(options.weights, "lqr --weights");
     require(weights.size() == 3,
@@ -154,7 +154,7 @@ studies::StudyCost parse_cost(const LqrOptions &options) {
 }
 
 // Everything the user typed, checked before any file is staged.
-studies::LqrStudySpec make_spec(const LqrOptions &options) {
+studies::LqrStudySpec make_spec(const LqrOptions& options) {
   const bool collocated = options.scenario == "collocated";
   require(collocated || options.scenario == "distributed" || options.scenario == "point",
           "lqr: unknown --scenario '" + options.scenario +
@@ -180,7 +180,7 @@ studies::LqrStudySpec make_spec(const LqrOptions &options) {
   return spec;
 }
 
-nlohmann::json optional_number(const std::optional<double> &value) {
+nlohmann::json optional_number(const std::optional<double>& value) {
   return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
 }
 
@@ -189,17 +189,17 @@ nlohmann::json finite_or_null(double value) {
 }
 
 // locality.csv (one row per gain map) and distance_profile.csv.
-void write_locality(io::AtomicOutputDirectory &out, const studies::GainMaps &maps) {
+void write_locality(io::AtomicOutputDirectory& out, const studies::GainMaps& maps) {
   io::CsvTable metrics({"gain", "decay_rate_per_node", "decay_rms_log_residual", "fraction_0_min",
                         "fraction_0_mean", "fraction_1_min", "fraction_1_mean", "fraction_2_min",
                         "fraction_2_mean", "fraction_5_min", "fraction_5_mean",
                         "bandwidth_99_nodes", "decay_rate_per_m", "bandwidth_99_m"});
   io::CsvTable profile({"gain", "distance_nodes", "mean_abs", "max_abs"});
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const studies::LocalitySummary &locality : maps.locality) {
+  for (const studies::LocalitySummary& locality : maps.locality) {
     std::vector<io::CsvCell> row{locality.name, locality.decay ? locality.decay->rate : nan,
                                  locality.decay ? locality.decay->rms_log_residual : nan};
-    for (const analysis::BandFraction &fraction : locality.band_fractions) {
+    for (const analysis::BandFraction& fraction : locality.band_fractions) {
       row.emplace_back(fraction.minimum);
       row.emplace_back(fraction.mean);
     }
@@ -207,7 +207,7 @@ void write_locality(io::AtomicOutputDirectory &out, const studies::GainMaps &map
     row.emplace_back(locality.decay_rate_per_m);
     row.emplace_back(locality.bandwidth_99_m);
     metrics.add_row(std::move(row));
-    for (const analysis::DistanceBin &bin : locality.distance_profile) {
+    for (const analysis::DistanceBin& bin : locality.distance_profile) {
       if (bin.entries == 0) continue;
       profile.add_row(
           {locality.name, static_cast<double>(bin.distance), bin.mean_abs, bin.max_abs});
@@ -219,10 +219,10 @@ void write_locality(io::AtomicOutputDirectory &out, const studies::GainMaps &map
 
 // Time histories: energy and control effort at every sample, the deflection envelope over
 // the nodes at every sample, every node's deflection in the window.
-void write_response(io::AtomicOutputDirectory &out, const studies::LqrStudyResult &result) {
+void write_response(io::AtomicOutputDirectory& out, const studies::LqrStudyResult& result) {
   const studies::ClosedLoopResponse &closed = result.closed, &open = result.open;
-  const std::optional<studies::ClosedLoopResponse> &saturated = result.saturated;
-  const Eigen::VectorXd &times = closed.trajectory.times;
+  const std::optional<studies::ClosedLoopResponse>& saturated = result.saturated;
+  const Eigen::VectorXd& times = closed.trajectory.times;
   std::vector<std::string> energy_header{"t_s", "energy_closed_J", "energy_open_J"};
   if (saturated) energy_header.emplace_back("energy_saturated_J");
   io::CsvTable energy(energy_header);
@@ -247,13 +247,13 @@ void write_response(io::AtomicOutputDirectory &out, const studies::LqrStudyResul
   }
   out.write("control.csv", control.to_string());
 
-  const fem::BeamModel &model = result.study.model;
+  const fem::BeamModel& model = result.study.model;
   const int elements = model.parameters().elements;
   io::CsvTable envelope({"t_s", "open_min_m", "open_max_m", "open_mid_m", "closed_min_m",
                          "closed_max_m", "closed_mid_m"});
   for (Eigen::Index k = 0; k < times.size(); ++k) {
     std::vector<io::CsvCell> row{times(k)};
-    for (const auto *response : {&open, &closed}) {
+    for (const auto* response : {&open, &closed}) {
       const auto column = response->deflection.col(k);
       row.insert(row.end(), {column.minCoeff(), column.maxCoeff(), column(elements / 2)});
     }
@@ -263,7 +263,7 @@ void write_response(io::AtomicOutputDirectory &out, const studies::LqrStudyResul
 
   std::vector<std::string> header{"t_s"};
   for (int node = 0; node <= elements; ++node) header.push_back("w_" + std::to_string(node) + "_m");
-  auto deflection_csv = [&](const studies::ClosedLoopResponse &response) {
+  auto deflection_csv = [&](const studies::ClosedLoopResponse& response) {
     io::CsvTable table(header);
     for (Eigen::Index k = 0; k < response.trajectory.times.size(); ++k) {
       std::vector<io::CsvCell> row{response.trajectory.times(k)};
@@ -281,18 +281,18 @@ void write_response(io::AtomicOutputDirectory &out, const studies::LqrStudyResul
 }
 
 // The eight gain blocks of one input per free DOF (long format).
-void write_gain_blocks(io::AtomicOutputDirectory &out,
-                       const studies::DistributedGainBlocks &blocks) {
+void write_gain_blocks(io::AtomicOutputDirectory& out,
+                       const studies::DistributedGainBlocks& blocks) {
   const auto named = blocks.named();
   std::vector<std::string> header{"actuator_node", "sensor_node"};
-  for (const auto &[name, block] : named) header.push_back(name);
+  for (const auto& [name, block] : named) header.push_back(name);
   io::CsvTable maps(header);
   const Eigen::Index n = blocks.nodes.size();
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) {
       std::vector<io::CsvCell> row{static_cast<double>(blocks.nodes(i)),
                                    static_cast<double>(blocks.nodes(j))};
-      for (const auto &[name, block] : named) row.emplace_back((*block)(i, j));
+      for (const auto& [name, block] : named) row.emplace_back((*block)(i, j));
       maps.add_row(std::move(row));
     }
   }
@@ -300,8 +300,8 @@ void write_gain_blocks(io::AtomicOutputDirectory &out,
 }
 
 // f_1z, f_2z along the beam for each point actuator.
-void write_gain_profiles(io::AtomicOutputDirectory &out, const studies::BeamStudy &study,
-                         const studies::DeflectionGainProfiles &profiles) {
+void write_gain_profiles(io::AtomicOutputDirectory& out, const studies::BeamStudy& study,
+                         const studies::DeflectionGainProfiles& profiles) {
   io::CsvTable table({"actuator", "actuator_x_m", "node", "x_m", "f_1z", "f_2z"});
   for (Eigen::Index i = 0; i < profiles.displacement.rows(); ++i) {
     for (Eigen::Index j = 0; j < profiles.nodes.size(); ++j) {
@@ -314,8 +314,8 @@ void write_gain_profiles(io::AtomicOutputDirectory &out, const studies::BeamStud
   out.write("gain_profiles.csv", table.to_string());
 }
 
-nlohmann::json write_band_tradeoff(io::AtomicOutputDirectory &out,
-                                   const std::vector<studies::BandedGainResult> &bands) {
+nlohmann::json write_band_tradeoff(io::AtomicOutputDirectory& out,
+                                   const std::vector<studies::BandedGainResult>& bands) {
   io::CsvTable table({"half_width_nodes", "stabilizing", "J", "J_ratio_to_lqr",
                       "closed_loop_max_real", "kept_abs_fraction", "displacement_banded_max_real",
                       "velocity_banded_max_real", "displacement_banded_J_ratio",
@@ -323,7 +323,7 @@ nlohmann::json write_band_tradeoff(io::AtomicOutputDirectory &out,
   nlohmann::json rows = nlohmann::json::array();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto finite = [nan](double value) { return std::isfinite(value) ? value : nan; };
-  for (const studies::BandedGainResult &band : bands) {
+  for (const studies::BandedGainResult& band : bands) {
     const bool stable = band.performance.stabilizing;
     table.add_row({static_cast<double>(band.half_width), stable ? 1.0 : 0.0,
                    stable ? band.performance.J : nan, stable ? band.cost_ratio : nan,
@@ -346,11 +346,11 @@ nlohmann::json write_band_tradeoff(io::AtomicOutputDirectory &out,
 }
 
 // The collocated gains and the scale sweep (Section 3.4.3).
-void write_collocated(io::AtomicOutputDirectory &out, const studies::LqrStudyResult &result,
-                      nlohmann::json &summary) {
-  const studies::CollocatedOutcome &collocated = *result.collocated;
-  const Eigen::VectorXd &gains = collocated.gains;
-  const studies::GainScaleSearch &search = collocated.scale_search;
+void write_collocated(io::AtomicOutputDirectory& out, const studies::LqrStudyResult& result,
+                      nlohmann::json& summary) {
+  const studies::CollocatedOutcome& collocated = *result.collocated;
+  const Eigen::VectorXd& gains = collocated.gains;
+  const studies::GainScaleSearch& search = collocated.scale_search;
   io::CsvTable gain_table({"actuator", "x_m", "g_inherited_N_s_per_m", "g_best_scale_N_s_per_m"});
   for (Eigen::Index i = 0; i < gains.size(); ++i)
     gain_table.add_row({static_cast<double>(i),
@@ -370,9 +370,9 @@ void write_collocated(io::AtomicOutputDirectory &out, const studies::LqrStudyRes
   summary["J_ratio_to_lqr"] = result.performance.J / result.J_lqr;
 }
 
-nlohmann::json cost_summary(const studies::StudyCost &cost, const studies::LqrProblem &problem) {
+nlohmann::json cost_summary(const studies::StudyCost& cost, const studies::LqrProblem& problem) {
   nlohmann::json entry{{"name", studies::to_string(cost)}};
-  if (const auto *field = std::get_if<studies::FieldCostSpec>(&cost)) {
+  if (const auto* field = std::get_if<studies::FieldCostSpec>(&cost)) {
     entry["weights"] = {field->weights.displacement, field->weights.velocity,
                         field->weights.control};
   } else {
@@ -382,11 +382,11 @@ nlohmann::json cost_summary(const studies::StudyCost &cost, const studies::LqrPr
   return entry;
 }
 
-nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec &spec,
-                         const studies::LqrStudyResult &result) {
-  const studies::BeamStudy &study = result.study;
-  const studies::LqrProblem &problem = study.problem;
-  const control::CareResult &lqr = result.lqr;
+nlohmann::json summarize(const LqrOptions& options, const studies::LqrStudySpec& spec,
+                         const studies::LqrStudyResult& result) {
+  const studies::BeamStudy& study = result.study;
+  const studies::LqrProblem& problem = study.problem;
+  const control::CareResult& lqr = result.lqr;
   nlohmann::json summary{{"study", "lqr"},
                          {"scenario", options.scenario},
                          {"layout", studies::to_string(spec.setup.layout)},
@@ -404,7 +404,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
     summary["r"] = summary["cost"]["r"];
   }
   if (!study.actuator_positions_m.empty()) summary["actuators_x_m"] = study.actuator_positions_m;
-  const studies::ControllerPerformance &performance = result.performance;
+  const studies::ControllerPerformance& performance = result.performance;
   summary["J"] = result.J;
   summary["J_lyapunov"] = performance.J;
   summary["closed_loop_max_real"] = performance.closed_loop_max_real;
@@ -420,7 +420,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
                     {"forward_error_estimate", lqr.forward_error_estimate},
                     {"symmetry_defect", lqr.symmetry_defect},
                     {"info", to_string(lqr.info)}};
-  const studies::LqrStudyTimings &seconds = result.seconds;
+  const studies::LqrStudyTimings& seconds = result.seconds;
   summary["phase_seconds"] = {{"care", seconds.care},
                               {"performance", seconds.performance},
                               {"responses", seconds.responses},
@@ -444,7 +444,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
   summary["energy_ratio_at_horizon"] = closed.energy(closed.energy.size() - 1) / closed.energy(0);
   summary["propagation"] = {{"method", closed.trajectory.method},
                             {"eigenvector_condition", closed.trajectory.eigenvector_condition}};
-  const studies::PropagationCrossCheck &check = result.cross_check;
+  const studies::PropagationCrossCheck& check = result.cross_check;
   summary["cross_check"] = {
       {"method", check.method}, {"window_s", check.window_s},
       {"steps", check.steps},   {"max_abs_difference", check.max_abs_difference},
@@ -452,7 +452,7 @@ nlohmann::json summarize(const LqrOptions &options, const studies::LqrStudySpec 
   return summary;
 }
 
-void run_lqr(const LqrOptions &options) {
+void run_lqr(const LqrOptions& options) {
   const studies::LqrStudySpec spec = make_spec(options);
   const double bytes = memory_estimate(options);
   require_memory(bytes, options.max_memory_gib, "lqr");
@@ -491,9 +491,9 @@ void run_lqr(const LqrOptions &options) {
 
 }  // namespace
 
-void add_lqr_command(CLI::App &app, CommandRun &chosen) {
+void add_lqr_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<LqrOptions>();
-  CLI::App *sub = app.add_subcommand("lqr",
+  CLI::App* sub = app.add_subcommand("lqr",
                                      "Control studies of the finite element beam "
                                      "(paper Section 3.4): LQR with distributed or "
                                      "point actuators, the collocated decentralized "
@@ -526,7 +526,7 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
                   "distributed, 0.1 point)");
   add_real_option(sub, "--r", options->input_weight,
                   "input weight r in R = r I (default: 0.01 distributed, 0.1 point)");
-  CLI::Option *actuators =
+  CLI::Option* actuators =
       sub->add_option("--actuators", options->actuators,
                       "point force positions as fractions of L in (0, 1), e.g. 1/3,1/2,2/3")
           ->capture_default_str();
@@ -535,7 +535,7 @@ void add_lqr_command(CLI::App &app, CommandRun &chosen) {
       ->transform(decimal_integer())
       ->capture_default_str()
       ->check(CLI::Range(2, 100000));
-  CLI::Option *normalization =
+  CLI::Option* normalization =
       sub->add_option("--normalization", options->normalization,
                       "modal normalisation of x = (q_m, q_m') of --cost paper: mass | unit-max")
           ->capture_default_str();

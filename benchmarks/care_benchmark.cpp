@@ -37,44 +37,7 @@
 #include "npy_file.hpp"
 #include "real_schur.hpp"
 #include "run_benchmarks.hpp"
-
-#ifdef BEAMLQR_HAVE_SLICOT
-extern "C" {
-using beamlqr_slicot_select = int (*)(const double*, const double*, const double*);
-void sb02od_(const char* dico, const char* jobb, const char* fact, const char* uplo,
-             const char* jobl, const char* sort, const int* n, const int* m, const int* p,
-             const double* a, const int* lda, const double* b, const int* ldb, const double* q,
-             const int* ldq, const double* r, const int* ldr, const double* l, const int* ldl,
-             double* rcond, double* x, const int* ldx, double* alfar, double* alfai, double* beta,
-             double* s, const int* lds, double* t, const int* ldt, double* u, const int* ldu,
-             const double* tol, int* iwork, double* dwork, const int* ldwork, int* bwork, int* info,
-             std::size_t, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t);
-void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
-             const char* sort, const int* n, double* a, const int* lda, double* g, const int* ldg,
-             double* q, const int* ldq, double* rcond, double* wr, double* wi, double* s,
-             const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
-             const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
-             std::size_t, std::size_t);
-// MB03XD + MB03ZD (SLICOT's versions of HAPACK's DHAESU, DHASUB): the structure-preserving
-// symplectic URV / periodic Schur method for the stable invariant subspace (Benner,
-// Mehrmann & Xu 1997, 1998).
-void mb03xd_(const char* balanc, const char* job, const char* jobu, const char* jobv, const int* n,
-             double* a, const int* lda, double* qg, const int* ldqg, double* t, const int* ldt,
-             double* u1, const int* ldu1, double* u2, const int* ldu2, double* v1, const int* ldv1,
-             double* v2, const int* ldv2, double* wr, double* wi, int* ilo, double* scale,
-             double* dwork, const int* ldwork, int* info, std::size_t balanc_length,
-             std::size_t job_length, std::size_t jobu_length, std::size_t jobv_length);
-void mb03zd_(const char* which, const char* meth, const char* stab, const char* balanc,
-             const char* ortbal, const int* select, const int* n, const int* mm, const int* ilo,
-             const double* scale, double* s, const int* lds, double* t, const int* ldt, double* g,
-             const int* ldg, double* u1, const int* ldu1, double* u2, const int* ldu2, double* v1,
-             const int* ldv1, double* v2, const int* ldv2, int* m, double* wr, double* wi,
-             double* us, const int* ldus, double* uu, const int* lduu, int* lwork, int* iwork,
-             double* dwork, const int* ldwork, int* info, std::size_t which_length,
-             std::size_t meth_length, std::size_t stab_length, std::size_t balanc_length,
-             std::size_t ortbal_length);
-}
-#endif
+#include "slicot.hpp"
 
 namespace {
 

@@ -35,23 +35,7 @@
 #include "npy_file.hpp"
 #include "quad_care_reference.hpp"
 #include "run_benchmarks.hpp"
-
-extern "C" {
-void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
-             const char* sort, const int* n, double* a, const int* lda, double* g, const int* ldg,
-             double* q, const int* ldq, double* rcond, double* wr, double* wi, double* s,
-             const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
-             const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
-             std::size_t, std::size_t);
-void sb02rd_(const char* job, const char* dico, const char* hinv, const char* trana,
-             const char* uplo, const char* scal, const char* sort, const char* fact,
-             const char* lyapun, const int* n, double* a, const int* lda, double* t, const int* ldt,
-             double* v, const int* ldv, double* g, const int* ldg, double* q, const int* ldq,
-             double* x, const int* ldx, double* sep, double* rcond, double* ferr, double* wr,
-             double* wi, double* s, const int* lds, int* iwork, double* dwork, const int* ldwork,
-             int* bwork, int* info, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t,
-             std::size_t, std::size_t, std::size_t, std::size_t);
-}
+#include "slicot.hpp"
 
 namespace {
 

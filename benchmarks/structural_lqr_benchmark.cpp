@@ -6,7 +6,7 @@
 // Counters: states, relative_residual (of the nodal CARE), condition (structural_lqr: of the
 // modal CARE it solves; nodal: of the nodal one), forward_error, and for the coupled rows
 // gain_difference, ||F - F_closed|| / ||F_closed||. The nodal rows stop at 160 elements: at
-// 320 solve_care on the nodal form runs for over a minute and fails (issue 13); a row where
+// 320 solve_care on the nodal form runs for over a minute and fails; a row where
 // it throws (the point forces from 80 elements) is reported as an error with its message.
 // The "factored" rows pass K = B^T B (fem::stiffness_factor): an SVD of B L^-T instead of the
 // symmetric eigensolver; counter omega_1_error against fem::compute_modal_model (which factors

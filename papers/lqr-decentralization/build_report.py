@@ -512,7 +512,7 @@ def section_convergence_seconds():
             f"analytic kernels, {kernels:.1f} s in evaluating the FEM kernels)")
 
 
-# ---------------------------------------------------------------- Riccati benchmark (issue 5)
+# ---------------------------------------------------------------- Riccati benchmark (Section 5)
 def load_benchmark(*paths):
     """{(method, scenario, elements): benchmark entry} from Google-Benchmark-shaped JSON files
     (bench_care's and scipy_care.py's; a missing file is skipped), and the first context."""

@@ -1,7 +1,7 @@
 // Roots of cos k cosh k = 1 (seed paper eq. 8).
 //
 // Reference values: k_1..k_5, k_100 and k_1000 as restated in the project's foundation
-// issue (20 significant digits, the standard tabulated values); k_1..k_20 are also
+// specification (20 significant digits, the standard tabulated values); k_1..k_20 are also
 // recomputed here in 50-digit arithmetic (Boost.Multiprecision cpp_bin_float_50) from the
 // textbook form cos k cosh k - 1, where 50 digits leave > 22 after the e^k cancellation
 // (reference_roots.hpp).

@@ -15,7 +15,7 @@ namespace {
 
 using beamlqr::control::CareMethod;
 
-// The accuracy target for the 10-element beam.
+// The accuracy target for the 10-element beam.
 constexpr double kForwardErrorTarget = 1e-12;
 }  // namespace
 

@@ -1,4 +1,4 @@
-// The Galerkin-truncated modal Riccati equation of the PDE beam (kernel study, issue of the
+// The Galerkin-truncated modal Riccati equation of the PDE beam (kernel study, specification of the
 // analytic kernels): with N_tr = 10 unit-norm modes the state (q_n, q_n') decouples into
 // q_n'' = -gamma_n q_n + u_n with Q = I, R = I, gamma_n = k_n^4, so the numerical CARE of
 // the 20-state system must reproduce the closed-form 2x2 gains of analytic::modal_riccati_gains.

@@ -37,7 +37,7 @@ using beamlqr::distributed::solve_care_distributed;
 using Eigen::MatrixXd;
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
-// The target for the distributed solver's backward error; solve_care reaches 1-3 eps
+// The target for the distributed solver's backward error; solve_care reaches 1-3 eps
 // on these problems, and one Newton step brings the sign method's P there.
 constexpr double kResidualTarget = 1e-13;
 // First-order forward error bound of a P with relative residual r: cond * r (the condition

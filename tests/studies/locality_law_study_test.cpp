@@ -131,7 +131,7 @@ TEST_CASE("the sweep is mesh-converged and its predictions agree", "[locality_la
   spec.initial_states = {analytic::InitialStates::EqualAmplitude};
   const studies::LocalityLawResult result = studies::run_locality_law(spec);
   REQUIRE(result.points.size() == 2 * 2 * 5);
-  CHECK(result.max_refinement_change < 1e-3);  // the issue's convergence criterion
+  CHECK(result.max_refinement_change < 1e-3);  // the study's convergence criterion
   for (const studies::LocalityLawPoint& p : result.points) {
     CAPTURE(fem::to_string(p.cost), to_string(p.damping), p.locality_number);
     CHECK(p.elements == studies::locality_law_elements(spec, p.locality_number));

@@ -1,16 +1,26 @@
 #pragma once
 /// @file
-/// Umbrella header: every public header of beamlqr.
+/// Umbrella header: every public header of beamlqr, for the umbrella target beamlqr::beamlqr.
+///
+/// Rule: every header under lib/include/beamlqr/ is included here, except those of
+/// beamlqr/distributed/. The distributed solver is optional (MPI + ScaLAPACK,
+/// BEAMLQR_BUILD_DISTRIBUTED), lies outside the umbrella target and is not installed when it
+/// is not built, so this header must compile without MPI: its users include
+/// beamlqr/distributed/*.hpp themselves and link beamlqr::distributed.
+/// tests/umbrella_header_test.cmake (ctest -R umbrella_header) names any header left out.
 
 #include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/analysis/kernel_profile_metrics.hpp"
+#include "beamlqr/analysis/kernel_tail.hpp"
 #include "beamlqr/analytic/beam_spectra.hpp"
 #include "beamlqr/analytic/damped_feedback_kernel.hpp"
 #include "beamlqr/analytic/damped_mode_lqr.hpp"
 #include "beamlqr/analytic/decoupled_modes.hpp"
 #include "beamlqr/analytic/decoupled_response.hpp"
 #include "beamlqr/analytic/feedback_kernel.hpp"
+#include "beamlqr/analytic/feedback_kernel_limit.hpp"
 #include "beamlqr/analytic/green_function.hpp"
+#include "beamlqr/analytic/infinite_beam_kernel.hpp"
 #include "beamlqr/analytic/locality_law.hpp"
 #include "beamlqr/analytic/modal_riccati_gains.hpp"
 #include "beamlqr/analytic/modes.hpp"
@@ -21,8 +31,14 @@
 #include "beamlqr/control/care_sign_function.hpp"
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/control/lyapunov.hpp"
+#include "beamlqr/control/lyapunov_norm_estimate.hpp"
+#include "beamlqr/control/quasi_triangular_eigenvalues.hpp"
+#include "beamlqr/control/quasi_triangular_lyapunov.hpp"
+#include "beamlqr/control/riccati_scaling.hpp"
+#include "beamlqr/control/scaled_complex.hpp"
 #include "beamlqr/control/state_space.hpp"
 #include "beamlqr/control/structural_lqr.hpp"
+#include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/damping_model.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/assembly.hpp"
@@ -31,10 +47,12 @@
 #include "beamlqr/fem/boundary_condition.hpp"
 #include "beamlqr/fem/consistent_cost.hpp"
 #include "beamlqr/fem/convergence.hpp"
+#include "beamlqr/fem/feedback_kernel.hpp"
 #include "beamlqr/fem/hermite_element.hpp"
 #include "beamlqr/fem/loads.hpp"
 #include "beamlqr/fem/modal_model.hpp"
 #include "beamlqr/fem/modal_state_space.hpp"
+#include "beamlqr/fem/stiffness_factor.hpp"
 #include "beamlqr/io/atomic_output_directory.hpp"
 #include "beamlqr/io/csv_table.hpp"
 #include "beamlqr/io/number_format.hpp"
@@ -50,7 +68,9 @@
 #include "beamlqr/studies/decay_rate_calibration.hpp"
 #include "beamlqr/studies/fem_validation_study.hpp"
 #include "beamlqr/studies/gain_maps.hpp"
+#include "beamlqr/studies/kernel_convergence_study.hpp"
 #include "beamlqr/studies/kernel_study.hpp"
+#include "beamlqr/studies/kernel_width_study.hpp"
 #include "beamlqr/studies/locality_law_coupled.hpp"
 #include "beamlqr/studies/locality_law_study.hpp"
 #include "beamlqr/studies/locality_study.hpp"

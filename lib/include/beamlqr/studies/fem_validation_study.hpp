@@ -14,7 +14,7 @@
 
 namespace beamlqr::studies {
 
-/// Modes whose shapes are compared by the MAC (issue 4: the first 10).
+/// Modes whose shapes are compared by the MAC (the validation's first 10).
 inline constexpr int kFemMacModes = 10;
 /// Modes drawn in the shape overlay, and its samples per element.
 inline constexpr int kFemOverlayModes = 4;
