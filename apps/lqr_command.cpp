@@ -92,11 +92,11 @@ double time_estimate(const LqrOptions& options) {
 }
 
 control::CareMethod parse_method(const std::string& text) {
-  if (text == "schur") return control::CareMethod::Schur;
-  if (text == "sign-function") return control::CareMethod::SignFunction;
-  if (text == "doubling") return control::CareMethod::Doubling;
-  throw std::invalid_argument("lqr: unknown --method '" + text +
-                              "' (expected 'schur', 'sign-function' or 'doubling')");
+  try {
+    return control::parse_care_method(text);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("lqr: --method: ") + error.what());
+  }
 }
 
 fem::ModeNormalization parse_normalization(const std::string& text) {

@@ -71,7 +71,7 @@ Variant variant_argument(py::handle value, const char* field, const Parse& parse
 }  // namespace
 
 control::CareMethod parse_care_method(const std::string& text) {
-  return parse_named(text, "method", kCareMethods);
+  return parse_named(text, "method", control::kCareMethods);
 }
 
 fem::ModeNormalization parse_mode_normalization(const std::string& text) {

@@ -17,10 +17,6 @@
 
 namespace beamlqr::python {
 
-/// Every CareMethod; their names are the library's control::to_string.
-inline constexpr std::array<control::CareMethod, 3> kCareMethods = {
-    control::CareMethod::Schur, control::CareMethod::SignFunction, control::CareMethod::Doubling};
-
 /// The CareMethod named `text` by control::to_string.
 /// @throws pybind11::value_error naming `method` and the accepted names.
 [[nodiscard]] control::CareMethod parse_care_method(const std::string& text);

@@ -13,7 +13,7 @@ TEST_CASE("every damping kind's name parses back", "[damping_model]") {
   for (const DampingKind kind : beamlqr::kDampingKinds)
     CHECK(beamlqr::parse_damping_kind(beamlqr::to_string(kind)) == kind);
   CHECK_THROWS_WITH(beamlqr::parse_damping_kind("viscous"),
-                    Catch::Contains("'none', 'modal', 'external', 'kelvin-voigt', 'rayleigh'"));
+                    Catch::Contains("'none', 'modal', 'external', 'kelvin-voigt' or 'rayleigh'"));
 }
 
 TEST_CASE("the text form of a damping model round-trips", "[damping_model]") {

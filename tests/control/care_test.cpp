@@ -522,3 +522,12 @@ TEST_CASE(
     CHECK((scaled.P / s - unit.P).norm() <= kClosedFormTolerance * unit.P.norm());
   }
 }
+
+TEST_CASE("every CARE method's name parses back, and only those", "[care]") {
+  for (const CareMethod method : beamlqr::control::kCareMethods)
+    CHECK(beamlqr::control::parse_care_method(to_string(method)) == method);
+  CHECK_THROWS_WITH(beamlqr::control::parse_care_method("newton"),
+                    "unknown CARE method 'newton' (expected 'schur', 'sign-function' or "
+                    "'doubling')");
+  CHECK_THROWS_AS(beamlqr::control::parse_care_method("Schur"), std::invalid_argument);
+}

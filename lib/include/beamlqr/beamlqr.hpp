@@ -41,6 +41,7 @@
 #include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/damping_model.hpp"
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 #include "beamlqr/fem/assembly.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 #include "beamlqr/fem/beam_parameters.hpp"

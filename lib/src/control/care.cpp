@@ -10,6 +10,7 @@
 #include "beamlqr/control/care_sign_function.hpp"
 #include "beamlqr/control/lyapunov.hpp"
 #include "beamlqr/control/riccati_scaling.hpp"
+#include "beamlqr/core/name_table.hpp"
 #include "closed_loop_lyapunov.hpp"
 #include "hamiltonian_balancing.hpp"
 #include "input_checks.hpp"
@@ -614,8 +615,7 @@ void unscale(const RiccatiScaling& scaling, CareResult& result) {
 CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
                  const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                  const Matrix* N, const CareOptions& options) {
-  require(options.method == CareMethod::Schur || options.method == CareMethod::SignFunction ||
-              options.method == CareMethod::Doubling,
+  require(std::find(kCareMethods.begin(), kCareMethods.end(), options.method) != kCareMethods.end(),
           "solve_care: options.method = " + std::to_string(static_cast<int>(options.method)) +
               " is not a CareMethod");
   detail::require_iteration_options("solve_care", options.max_iterations,
@@ -661,6 +661,10 @@ const char* to_string(CareMethod method) noexcept {
       return "doubling";
   }
   return "unknown";
+}
+
+CareMethod parse_care_method(const std::string& text) {
+  return parse_name(text, kCareMethods, "CARE method");
 }
 
 const char* to_string(CareEstimateStatus status) noexcept {

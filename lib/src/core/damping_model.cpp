@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 
 namespace beamlqr {
 namespace {
@@ -73,12 +74,7 @@ const char* to_string(DampingKind kind) noexcept {
 }
 
 DampingKind parse_damping_kind(const std::string& text) {
-  std::string names;
-  for (const DampingKind kind : kDampingKinds) {
-    if (text == to_string(kind)) return kind;
-    names += (names.empty() ? "'" : ", '") + std::string(to_string(kind)) + "'";
-  }
-  throw std::invalid_argument("unknown damping model '" + text + "' (expected " + names + ")");
+  return parse_name(text, kDampingKinds, "damping model");
 }
 
 DampingModel DampingModel::modal(double zeta) {

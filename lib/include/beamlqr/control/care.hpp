@@ -5,6 +5,7 @@
 /// for the stabilizing solution P, with diagnostics (residual, condition, forward error).
 
 #include <Eigen/Dense>
+#include <array>
 #include <limits>
 #include <string>
 
@@ -26,8 +27,15 @@ enum class CareMethod {
   Doubling,
 };
 
+/// Every CareMethod, in the order of the enum: the name table of to_string/parse_care_method.
+inline constexpr std::array<CareMethod, 3> kCareMethods = {
+    CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling};
+
 /// "schur", "sign-function" or "doubling".
 [[nodiscard]] const char* to_string(CareMethod method) noexcept;
+
+/// Inverse of to_string(CareMethod). @throws std::invalid_argument naming the text.
+[[nodiscard]] CareMethod parse_care_method(const std::string& text);
 
 /// Whether CareResult::condition_estimate and forward_error_estimate were computed.
 enum class CareEstimateStatus {
