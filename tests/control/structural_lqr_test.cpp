@@ -554,3 +554,37 @@ TEST_CASE("a factorization solves every cost as structural_lqr does, bit for bit
   wrong.control = -wrong.control;
   CHECK_THROWS_AS(good.solve(wrong), std::invalid_argument);
 }
+
+TEST_CASE("structural_lqr: weights scaled by 2^k give P scaled by 2^k or a named refusal",
+          "[structural_lqr][scaling]") {
+  // (Q_q, Q_v, R) 2^k leave the gain unchanged and scale P by 2^k, exactly: on both paths
+  // (the closed form and the coupled modal CARE), over the exponent range of the weights.
+  for (const bool closed_form : {true, false}) {
+    const Problem problem = consistent_beam(8);
+    StructuralLqrOptions options;
+    options.use_closed_form = closed_form;
+    const StructuralLqrResult base = structural_lqr(problem.system, problem.cost, options);
+    REQUIRE(base.care.info == beamlqr::ComputationInfo::Success);
+    for (int k = -1000; k <= 1000; k += 40) {
+      const double scale = std::ldexp(1.0, k);
+      StructuralCost cost = problem.cost;
+      cost.displacement *= scale;
+      cost.velocity *= scale;
+      cost.control *= scale;
+      CAPTURE(closed_form, k);
+      try {
+        const StructuralLqrResult result = structural_lqr(problem.system, cost, options);
+        CAPTURE(result.care.report(), result.care.info_detail);
+        REQUIRE(result.care.info == beamlqr::ComputationInfo::Success);
+        // The relative agreement of two round-off solutions of one equation.
+        const double tolerance = 64.0 * (base.care.forward_error_estimate + 1e-14);
+        CHECK(relative_difference(result.care.P / scale, base.care.P) <= tolerance);
+        CHECK(relative_difference(result.care.gain, base.care.gain) <= tolerance);
+      } catch (const NumericalError& error) {
+        CAPTURE(error.what());
+        CHECK_THAT(error.what(), Contains("double range") || Contains("working precision") ||
+                                     Contains("too far apart"));
+      }
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "beamlqr/control/riccati_scaling.hpp"
 #include "hamiltonian_balancing.hpp"
 #include "input_checks.hpp"
 #include "text.hpp"
@@ -497,10 +498,43 @@ StructuralLqrResult structural_lqr(const StructuralSystem& system, const Structu
   return StructuralLqrFactorization(system).solve(cost, options);
 }
 
+namespace {
+
+// The exponent w (a multiple of kRiccatiScalingQuantum, so that the factor's 2^(w/2) is exact)
+// of the common power of two that brings the weights' geometric mean sqrt(max|Q| max|R|) near
+// 1: (Q_q, Q_v, R) 2^-w scale P by 2^-w and leave the gain, the poles and every relative
+// diagnostic unchanged, exactly.
+int weight_exponent(const StructuralCost& cost) {
+  const double q = std::max(cost.displacement.cwiseAbs().maxCoeff(),
+                            cost.velocity.size() > 0 ? cost.velocity.cwiseAbs().maxCoeff() : 0.0);
+  const double r = cost.control.cwiseAbs().maxCoeff();
+  if (!(q > 0.0) || !(r > 0.0)) return 0;
+  const int mean = (std::ilogb(q) + std::ilogb(r)) / 2;
+  const int quantum = kRiccatiScalingQuantum;
+  return quantum * static_cast<int>(std::floor((mean + quantum / 2.0) / quantum));
+}
+
+}  // namespace
+
 StructuralLqrResult StructuralLqrFactorization::solve(const StructuralCost& cost,
                                                       const StructuralLqrOptions& options) const {
   const StructuralSystem& system = basis_->system;
   validate_cost(system, cost);
+  if (const int w = weight_exponent(cost); w != 0) {
+    StructuralCost scaled = cost;
+    scaled.displacement = scaled_by_power_of_two(cost.displacement, -w);
+    scaled.velocity = scaled_by_power_of_two(cost.velocity, -w);
+    scaled.control = scaled_by_power_of_two(cost.control, -w);
+    if (cost.displacement_factor.size() > 0)
+      scaled.displacement_factor = scaled_by_power_of_two(cost.displacement_factor, -w / 2);
+    StructuralLqrResult result = solve(scaled, options);  // weight_exponent(scaled) == 0
+    result.care.P = scaled_by_power_of_two(result.care.P, w);
+    if (!result.care.P.allFinite())
+      throw NumericalError(kFunction +
+                           ": the solution overflows the double range in the caller's units "
+                           "(rescale the weights)");
+    return result;
+  }
   const Eigen::Index n = system.mass.rows();
   ModalProblem problem;
   const Matrix R = symmetric_part(cost.control);
