@@ -645,6 +645,17 @@ CareResult solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matri
   }
   if (!result.info_detail.empty()) result.info_detail += units;
   if (!result.fallback_reason.empty()) result.fallback_reason += units;
+  // A P or gain that underflows, even to zero, once unscaled has lost its precision.
+  const auto underflows = [](const Matrix& M, int exponent) {
+    const double largest = M.size() == 0 ? 0.0 : M.cwiseAbs().maxCoeff();
+    return largest > 0.0 && std::ldexp(largest, exponent) < std::numeric_limits<double>::min();
+  };
+  if (underflows(result.P, scaling.solution) || underflows(result.gain, scaling.gain()))
+    throw NumericalError(
+        "solve_care: the stabilizing solution underflows the double range in the caller's "
+        "units (the largest entry of P or of the gain is below " +
+        detail::to_text(std::numeric_limits<double>::min()) +
+        "): the precision limit of double; rescale the states, Q or R");
   unscale(scaling, result);
   return result;
 }
@@ -691,27 +702,23 @@ std::string CareResult::report() const {
 
 namespace {
 
-// A matrix whose largest entry is subnormal has lost its relative precision (entries below
-// eps max|M| may be subnormal harmlessly: their absolute error stays below eps max|M|).
-bool underflows(const Matrix& M) {
-  const double largest = M.cwiseAbs().maxCoeff();
-  return largest > 0.0 && largest < std::numeric_limits<double>::min();
-}
-
-// Finite and normal in the scaled equation, P and the gain can still overflow or underflow
-// once the scaling is undone: that is a failure, never a result (a NumericalError, as a
-// missing stabilizing solution is).
+// Finite in the scaled equation, P and the gain can still overflow once the scaling is
+// undone (their underflow is tested in solve()): that is a failure, never a result (a
+// NumericalError, as a missing stabilizing solution is).
 CareResult representable(CareResult result) {
   if (!result.P.allFinite() || !result.gain.allFinite() || !result.closed_loop_poles.allFinite())
     throw NumericalError(
         "solve_care: the stabilizing solution overflows the double range in the caller's "
         "units (P, the gain or a pole is not finite): rescale the states, Q or R");
-  if (underflows(result.P) || underflows(result.gain))
+  // Proven in the scaled equation, a margin or a pole's real part can still underflow to 0
+  // once the time scale is undone (rates below the smallest double): not representable.
+  if (result.info == ComputationInfo::Success &&
+      (!(result.stability_margin > 0.0) || !(result.closed_loop_poles.real().maxCoeff() < 0.0)))
     throw NumericalError(
-        "solve_care: the stabilizing solution underflows the double range in the caller's "
-        "units (the largest entry of P or of the gain is subnormal, below " +
-        detail::to_text(std::numeric_limits<double>::min()) +
-        "): the precision limit of double; rescale the states, Q or R");
+        "solve_care: the closed loop's rates underflow the double range in the caller's units "
+        "(its stability margin or a pole's real part is below " +
+        detail::to_text(std::numeric_limits<double>::denorm_min()) +
+        "): the precision limit of double; rescale time");
   return result;
 }
 
