@@ -117,12 +117,16 @@ class ScalingTest(unittest.TestCase):
     def test_tiny_weights_are_solved_not_taken_for_a_zero_residual(self):
         A = np.array([[0.0, 1.0], [-2.0, -0.1]])
         B = np.array([[0.0], [1.0]])
-        result = beamlqr.solve_care(A, B, 1e-170 * np.eye(2), np.array([[1e170]]))
+        result = beamlqr.solve_care(A, B, 1e-150 * np.eye(2), np.array([[1e150]]))
         self.assertEqual(result.info, "success")
-        # The control term is 1e-340 relative: P is 1e-170 times the Lyapunov solution.
-        expected = 1e-170 * beamlqr.solve_lyapunov(A, np.eye(2))
+        # The control term is 1e-300 relative: P is 1e-150 times the Lyapunov solution.
+        expected = 1e-150 * beamlqr.solve_lyapunov(A, np.eye(2))
         self.assertLessEqual(np.max(np.abs(result.P - expected)) / np.max(np.abs(expected)),
                              1e3 * np.finfo(float).eps)
+        # At 1e-170 and 1e170 the gain (~1e-340) is below the double range: refused, by name.
+        with self.assertRaises(beamlqr.NumericalError) as caught:
+            beamlqr.solve_care(A, B, 1e-170 * np.eye(2), np.array([[1e170]]))
+        self.assertIn("underflows the double range", str(caught.exception))
 
     def test_a_precision_limit_is_named_not_taken_for_unstabilizability(self):
         A = np.array([[0.0, 1.0], [-2.0, -0.1]])

@@ -123,20 +123,27 @@ TEST_CASE("solve_care: every scaling by 2^k gives the scaled solution or names t
 
 TEST_CASE("solve_care: tiny and huge weights are solved, not taken for an exact zero residual",
           "[care][scaling]") {
-  // Q = 1e-170 I, R = 1e170: the control term is 1e-340 relative to the others, so P is
-  // 1e-170 times the Lyapunov solution of A^T X + X A + I = 0 to working precision. The
-  // residual's norms used to underflow, and a zero residual "proved" a P 1e-17 times off.
+  // Q = 1e-150 I, R = 1e150: the control term is 1e-300 relative to the others, so P is
+  // 1e-150 times the Lyapunov solution of A^T X + X A + I = 0 to working precision, and the
+  // gain R^-1 B^T P ~ 1e-300. The residual's norms used to underflow at such scales, and a
+  // zero residual "proved" a P 1e-17 times off.
   MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, -2, -0.1;
   B << 0, 1;
+  const MatrixXd lyapunov = beamlqr::control::solve_lyapunov(A, MatrixXd::Identity(2, 2));
   const CareResult result =
-      solve_care(A, B, 1e-170 * MatrixXd::Identity(2, 2), MatrixXd::Constant(1, 1, 1e170));
+      solve_care(A, B, 1e-150 * MatrixXd::Identity(2, 2), MatrixXd::Constant(1, 1, 1e150));
   CAPTURE(result.report());
   REQUIRE(result.info == ComputationInfo::Success);
-  const MatrixXd expected = 1e-170 * beamlqr::control::solve_lyapunov(A, MatrixXd::Identity(2, 2));
+  const MatrixXd expected = 1e-150 * lyapunov;
   // Condition ~ 40 (the oscillator's damping 0.1 against omega = 1.4): a few hundred eps.
   CHECK((result.P - expected).blueNorm() / expected.blueNorm() <= 1e3 * kEpsilon);
   CHECK(result.relative_residual > 0.0);
+  // At 1e-170 and 1e170 P is still 1e-170 X, but the gain, ~1e-340, is below the double
+  // range: a refusal naming that limit, not a zero gain.
+  CHECK_THROWS_WITH(
+      solve_care(A, B, 1e-170 * MatrixXd::Identity(2, 2), MatrixXd::Constant(1, 1, 1e170)),
+      Catch::Matchers::Contains("underflows the double range"));
 }
 
 TEST_CASE("solve_care: a large state weight is never diagnosed as not stabilizable",

@@ -78,8 +78,9 @@ TEST_CASE("Default beam: first frequency as measured for the validation", "[fem]
   const ModalModel modal = compute_modal_model(BeamModel(p));
   const double exact = analytic_frequency(p, BoundaryCondition::ClampedClamped, 1);
   const double q = analytic_root(BoundaryCondition::ClampedClamped, 1) / p.elements;
-  const double expected_error = std::pow(q, 4) / 1440;            // 5.56e-8
-  CHECK(modal.frequencies(0) == Approx(20.423923).margin(5e-7));  // the validation's 20.423923 rad/s
+  const double expected_error = std::pow(q, 4) / 1440;  // 5.56e-8
+  CHECK(modal.frequencies(0) ==
+        Approx(20.423923).margin(5e-7));  // the validation's 20.423923 rad/s
   CHECK(exact == Approx(20.423922).margin(5e-7));
   // Relative remainder below q^2 / 4 (see the next test): 1.4e-2 here.
   CHECK((modal.frequencies(0) / exact - 1) == Approx(expected_error).epsilon(q * q / 4));
