@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "beamlqr/control/care.hpp"
+#include "beamlqr/control/riccati_scaling.hpp"
 #include "carex.hpp"
 
 namespace {
@@ -329,4 +330,52 @@ TEST_CASE("CAREX collection: every fast case, method and option", "[care][carex]
   }
   // Of the fast cases, only 2.8 at 1e-8 and 4.1 (two sizes) are not solved by the default.
   CHECK(solved == cases - 3);
+}
+
+TEST_CASE("CAREX cases with exact solutions: every scaling by 2^64k gives the scaled solution",
+          "[care][carex][scaling]") {
+  // The CARE is homogeneous (riccati_scaling.hpp): A 2^t, B 2^i, R 2^(s + 2i - t),
+  // Q 2^(t + s) have the solution P 2^s. At multiples of the scaling quantum the scaled
+  // equation solve_care works on is bit-identical, so the result is exactly the scaled one
+  // - whatever the case's conditioning - or, where P leaves the double range, a refusal
+  // that names that limit.
+  for (const CarexCase& example : beamlqr::carex::collection()) {
+    if (!example.fast) continue;
+    const CarexProblem problem = beamlqr::carex::generate(example);
+    if (!problem.X) continue;
+    CareResult base;
+    try {
+      base = beamlqr::control::solve_care(problem.A, problem.B, problem.Q, problem.R);
+    } catch (const beamlqr::NumericalError&) {
+      continue;  // no stabilizing solution to working precision unscaled (the table says)
+    }
+    for (const int k : {-768, -320, -64, 64, 320, 768}) {
+      for (const int direction : {0, 1, 2}) {
+        const int t = direction == 0 ? k : 0, s = direction == 1 ? k : 0,
+                  i = direction == 2 ? k : 0;
+        const auto scaled = [](const MatrixXd& M, int e) {
+          return beamlqr::control::scaled_by_power_of_two(M, e);
+        };
+        const MatrixXd A = scaled(problem.A, t), B = scaled(problem.B, i),
+                       Q = scaled(problem.Q, t + s), R = scaled(problem.R, s + 2 * i - t);
+        // Only data that scale exactly (every nonzero entry stays normal) are the same problem.
+        const auto exact = [&](const MatrixXd& M, const MatrixXd& scaled_M, int e) {
+          return scaled(scaled_M, -e) == M;
+        };
+        if (!exact(problem.A, A, t) || !exact(problem.B, B, i) || !exact(problem.Q, Q, t + s) ||
+            !exact(problem.R, R, s + 2 * i - t))
+          continue;
+        CAPTURE(beamlqr::carex::to_string(example), t, s, i);
+        try {
+          const CareResult result = beamlqr::control::solve_care(A, B, Q, R);
+          CHECK(result.info == base.info);
+          CHECK(scaled(result.P, -s) == base.P);
+          CHECK(result.relative_residual == base.relative_residual);
+        } catch (const beamlqr::NumericalError& error) {
+          CAPTURE(error.what());
+          CHECK_THAT(error.what(), Catch::Matchers::Contains("double range"));
+        }
+      }
+    }
+  }
 }
