@@ -3,13 +3,12 @@ decay_rate_calibration.hpp) and the damping models (beamlqr/core/damping_model.h
 sweep's numbers against the same modes solved here one 2x2 Riccati and Lyapunov equation at a
 time, its predictions against each other, and bad input."""
 import math
-import threading
-import time
 import unittest
 
 import numpy as np
 
 import beamlqr
+import gil_check
 
 EPS = np.finfo(float).eps
 ZETA = 5e-5  # the paper's modal damping ratio
@@ -287,24 +286,9 @@ class LocalityLawSweepTest(unittest.TestCase):
                 self.assertGreater(m.optimal_peak_effort, 0.0)
 
     def test_the_sweep_releases_the_gil(self):
-        window, ticks = [], []
-
-        def sweep():
-            window.append(time.perf_counter())
-            beamlqr.run_locality_law(self.spec)
-            window.append(time.perf_counter())
-
-        worker = threading.Thread(target=sweep)
-        worker.start()
-        while worker.is_alive():
-            ticks.append(time.perf_counter())
-        worker.join()
-        # Holding the GIL, the sweep would stop this thread for as long as it runs in C++;
-        # released, this thread keeps running: no pause of half the sweep's time.
-        start, end = window
-        inside = [start] + [t for t in ticks if start < t < end] + [end]
-        longest_pause = max(later - earlier for earlier, later in zip(inside, inside[1:]))
-        self.assertLess(longest_pause, 0.5 * (end - start))
+        # Released, this thread keeps running: no pause of half the call's time.
+        pause = gil_check.longest_pause_fraction(lambda: beamlqr.run_locality_law(self.spec))
+        self.assertLess(pause, 0.5)
 
     def test_points_table_is_the_points(self):
         table = self.result.points_table()

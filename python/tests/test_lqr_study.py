@@ -7,13 +7,12 @@ import os
 import pathlib
 import subprocess
 import tempfile
-import threading
-import time
 import unittest
 
 import numpy as np
 
 import beamlqr
+import gil_check
 
 EPS = np.finfo(float).eps
 ELEMENTS = 10
@@ -376,24 +375,9 @@ class SpecTest(unittest.TestCase):
     def test_the_run_releases_the_gil(self):
         spec = beamlqr.LqrStudySpec(setup=beamlqr.BeamStudyOptions(
             parameters=beamlqr.BeamParameters(elements=40)))
-        window, ticks = [], []
-
-        def study():
-            window.append(time.perf_counter())
-            beamlqr.run_lqr_study(spec)
-            window.append(time.perf_counter())
-
-        worker = threading.Thread(target=study)
-        worker.start()
-        while worker.is_alive():
-            ticks.append(time.perf_counter())
-        worker.join()
-        # Holding the GIL, the study would stop this thread for as long as it runs in C++;
-        # released, this thread keeps running: no pause of half the study's time.
-        start, end = window
-        inside = [start] + [t for t in ticks if start < t < end] + [end]
-        longest_pause = max(later - earlier for earlier, later in zip(inside, inside[1:]))
-        self.assertLess(longest_pause, 0.5 * (end - start))
+        # Released, this thread keeps running: no pause of half the call's time.
+        pause = gil_check.longest_pause_fraction(lambda: beamlqr.run_lqr_study(spec))
+        self.assertLess(pause, 0.5)
 
 
 if __name__ == "__main__":
