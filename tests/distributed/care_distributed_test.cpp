@@ -159,6 +159,38 @@ TEST_CASE("solve_care_distributed: the beam's distributed-actuator CARE as solve
   }
 }
 
+TEST_CASE("solve_care_distributed: data scaled by 2^64k give exactly the scaled solution",
+          "[distributed][scaling]") {
+  // The exact power-of-two scaling of solve_care (riccati_scaling.hpp): all four matrices by
+  // 2^k leave P unchanged, Q and R by 2^k scale it by 2^k, and at multiples of the quantum
+  // the scaled equation is bit-identical. Unscaled, 2^500 overflowed the sign iteration.
+  const beamlqr::studies::LqrProblem problem = beam_problem(10);
+  for (const auto& [rows, cols] : grid_shapes()) {
+    const ProcessGrid grid(MPI_COMM_WORLD, rows, cols, 16);
+    const DistributedCareResult base =
+        solve_care_distributed(grid, problem.A, problem.B, problem.Q, problem.R);
+    for (const int k : {-960, -512, -64, 64, 512, 960}) {
+      INFO("grid " << rows << " x " << cols << ", k = " << k);
+      const double c = std::ldexp(1.0, k);
+      const DistributedCareResult same =
+          solve_care_distributed(grid, c * problem.A, c * problem.B, c * problem.Q, c * problem.R);
+      const DistributedCareResult weighted =
+          solve_care_distributed(grid, problem.A, problem.B, c * problem.Q, c * problem.R);
+      CHECK(same.relative_residual == base.relative_residual);
+      CHECK(weighted.relative_residual == base.relative_residual);
+      if (grid.is_root()) {
+        CHECK(same.P == base.P);
+        CHECK(weighted.P == c * base.P);
+        CHECK(same.gain == base.gain);
+        // The gain comes from the caller's c P, whose smallest entries are subnormal at
+        // k = -960 (rounded below eps ||P||): equal to a few roundings, not bit for bit.
+        CHECK(relative_difference(weighted.gain, base.gain) <=
+              16.0 * std::numeric_limits<double>::epsilon());
+      }
+    }
+  }
+}
+
 TEST_CASE("solve_care_distributed: the condition estimate is solve_care's", "[distributed]") {
   for (const int elements : {10, 25}) {
     const beamlqr::studies::LqrProblem problem = beam_problem(elements);

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "beamlqr/control/riccati_scaling.hpp"
 #include "beamlqr/core/allocation_budget.hpp"
 #include "dense_operations.hpp"
 #include "distributed_balancing.hpp"
@@ -363,6 +364,28 @@ void require_symmetric(const DistributedMatrix& M, const char* name) {
                      ", max |M| = " + control::detail::to_text(scale) + ")");
 }
 
+// The binary exponent of a max |M| (std::ilogb), empty for zero.
+std::optional<int> exponent_of(double largest) {
+  if (!(largest > 0.0)) return std::nullopt;
+  return std::ilogb(largest);
+}
+
+// M 2^exponent, exact while the entries stay normal (each process scales its own part).
+DistributedMatrix scaled_copy(const DistributedMatrix& M, int exponent) {
+  DistributedMatrix scaled = copy_of(M);
+  scaled.local() = control::scaled_by_power_of_two(scaled.local(), exponent);
+  return scaled;
+}
+
+// P~ 2^exponent in place, and the refusal of a P that leaves the double range, on every
+// process.
+void unscale(int exponent, DistributedMatrix& P) {
+  P.local() = control::scaled_by_power_of_two(P.local(), exponent);
+  require_on_all(P.grid().communicator(), !P.local().allFinite(),
+                 "solve_care_distributed: the stabilizing solution overflows the double range "
+                 "in the caller's units (rescale the states, Q or R)");
+}
+
 // The distributed-input solve once the sizes and the grid are settled.
 DistributedCareResult solve_distributed_input(const DistributedMatrix& A,
                                               const DistributedMatrix& G,
@@ -372,14 +395,24 @@ DistributedCareResult solve_distributed_input(const DistributedMatrix& A,
   const int n = A.rows();
   require_symmetric(G, "G");
   require_symmetric(Q, "Q");
-  DistributedMatrix Q_symmetric = copy_of(Q);
+  // The exact power-of-two scaling of control::solve_care (riccati_scaling.hpp) from the
+  // global max |A|, |G|, |Q|: A 2^-t, G 2^(s - t), Q 2^-(t + s), P = 2^s P~.
+  const control::RiccatiScaling scaling = control::choose_riccati_scaling(
+      exponent_of(norm(A, whole(A), 'M')), exponent_of(norm(G, whole(G), 'M')),
+      exponent_of(norm(Q, whole(Q), 'M')));
+  const DistributedMatrix scaled_A = scaled_copy(A, -scaling.time);
+  const DistributedMatrix scaled_G = scaled_copy(G, scaling.solution - scaling.time);
+  DistributedMatrix Q_symmetric = scaled_copy(Q, -scaling.state_weight());
   DistributedMatrix work(grid, n, n);
   detail::symmetrize(Q_symmetric, work);
   // control::solve_care's balancing from distributed row and column sums, as the dense
   // overload computes it on the root from (Q + Q^T) / 2.
-  const Eigen::VectorXd d =
-      options.balance ? detail::balance_hamiltonian(A, G, Q_symmetric) : Eigen::VectorXd::Ones(n);
-  return solve_balanced(A, G, Q_symmetric, d, options);
+  const Eigen::VectorXd d = options.balance
+                                ? detail::balance_hamiltonian(scaled_A, scaled_G, Q_symmetric)
+                                : Eigen::VectorXd::Ones(n);
+  DistributedCareResult result = solve_balanced(scaled_A, scaled_G, Q_symmetric, d, options);
+  unscale(scaling.solution, *result.P_distributed);
+  return result;
 }
 
 }  // namespace
@@ -417,27 +450,55 @@ DistributedCareResult solve_care_distributed(const ProcessGrid& grid,
   // On the root: Bt, the gain (m x n each), G, (Q + Q^T) / 2, the gathered P (n x n each) and
   // the Cholesky factor of R.
   if (n > 0) require_solve_memory(solve_grid, n, 2 * m * n + 3 * std::int64_t{n} * n + m * m);
+  // On the root: B 2^-b and R 4^-b (b the exponent of max |B|) leave G = B R^-1 B^T exactly
+  // as it is while keeping its factors in range; then the scaling of the distributed-input
+  // overload from max |A|, |G|, |Q| (so that both overloads solve bit-identical equations).
   DenseEquation eq;
   std::string failure;
+  int exponents[3] = {0, 0, 0};  // time, solution, b
+  Matrix scaled_A, scaled_G, scaled_Q;
   if (grid.is_root()) {
     try {
-      eq = prepare_on_root(A, B, Q, R, options.balance);
+      const int b = A.allFinite() && B.allFinite() ? control::max_exponent(B).value_or(0) : 0;
+      eq = prepare_on_root(A, control::scaled_by_power_of_two(B, -b), Q,
+                           control::scaled_by_power_of_two(R, -2 * b), false);
+      const control::RiccatiScaling scaling = control::choose_riccati_scaling(
+          control::max_exponent(A), control::max_exponent(eq.G), control::max_exponent(Q));
+      exponents[0] = scaling.time;
+      exponents[1] = scaling.solution;
+      exponents[2] = b;
+      scaled_A = control::scaled_by_power_of_two(A, -scaling.time);
+      scaled_G = control::scaled_by_power_of_two(eq.G, scaling.solution - scaling.time);
+      const Matrix Q_scaled = control::scaled_by_power_of_two(Q, -scaling.state_weight());
+      scaled_Q = (Q_scaled + Q_scaled.transpose()) / 2.0;
+      // The multiples of the quantum keep (s - t) / 2 an integer: Bt~ = Bt 2^((s - t) / 2).
+      eq.d =
+          options.balance
+              ? control::detail::balance_hamiltonian(
+                    scaled_A,
+                    control::scaled_by_power_of_two(eq.Bt, (scaling.solution - scaling.time) / 2),
+                    scaled_Q)
+              : Eigen::VectorXd::Ones(n);
     } catch (const std::invalid_argument& error) {
       failure = error.what();
     }
   }
   require_on_all(comm, !failure.empty(), failure);
+  MPI_Bcast(exponents, 3, MPI_INT, 0, comm);
   if (!grid.is_root()) eq.d.resize(n);
   MPI_Bcast(eq.d.data(), n, MPI_DOUBLE, 0, comm);
-  const DistributedMatrix A_distributed = DistributedMatrix::scatter(solve_grid, A);
-  const DistributedMatrix G_distributed = DistributedMatrix::scatter(solve_grid, eq.G);
-  const Matrix Q_symmetric = grid.is_root() ? Matrix((Q + Q.transpose()) / 2.0) : Matrix();
-  const DistributedMatrix Q_distributed = DistributedMatrix::scatter(solve_grid, Q_symmetric);
+  const DistributedMatrix A_distributed = DistributedMatrix::scatter(solve_grid, scaled_A);
+  const DistributedMatrix G_distributed = DistributedMatrix::scatter(solve_grid, scaled_G);
+  const DistributedMatrix Q_distributed = DistributedMatrix::scatter(solve_grid, scaled_Q);
   DistributedCareResult result =
       solve_balanced(A_distributed, G_distributed, Q_distributed, eq.d, options);
+  unscale(exponents[1], *result.P_distributed);
   result.P = result.P_distributed->gather();
   if (clamped) result.P_distributed = detail::copy_to(*result.P_distributed, grid);
-  if (grid.is_root()) result.gain = eq.cholesky.matrixU().solve(eq.Bt * result.P);
+  // F = R^-1 B^T P = 2^-b (R 4^-b)^-1 (B 2^-b)^T P.
+  if (grid.is_root())
+    result.gain = control::scaled_by_power_of_two(eq.cholesky.matrixU().solve(eq.Bt * result.P),
+                                                  -exponents[2]);
   return result;
 }
 

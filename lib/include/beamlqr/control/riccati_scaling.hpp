@@ -12,6 +12,7 @@
 /// every relative quantity (residual, condition, forward error, symmetry defect) is unchanged.
 
 #include <Eigen/Dense>
+#include <optional>
 
 namespace beamlqr::control {
 
@@ -58,6 +59,15 @@ inline constexpr int kRiccatiScalingQuantum = 64;
                                                     const Eigen::Ref<const Eigen::MatrixXd>& B,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& Q,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& R);
+
+/// The time and solution exponents above (input = 0) from the binary exponents of max |A|,
+/// ||G|| and max |Q| (empty for a zero matrix), for an equation given with G = B R^-1 B^T:
+/// the rule of choose_riccati_scaling with g known instead of estimated as 2b - r.
+[[nodiscard]] RiccatiScaling choose_riccati_scaling(std::optional<int> a, std::optional<int> g,
+                                                    std::optional<int> q);
+
+/// The binary exponent of max |M| (std::ilogb), empty for a zero or empty matrix.
+[[nodiscard]] std::optional<int> max_exponent(const Eigen::Ref<const Eigen::MatrixXd>& M);
 
 /// M * 2^exponent entry by entry (std::ldexp: exact unless the result leaves the normal range).
 [[nodiscard]] Eigen::MatrixXd scaled_by_power_of_two(const Eigen::Ref<const Eigen::MatrixXd>& M,
