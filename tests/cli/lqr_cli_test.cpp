@@ -64,10 +64,14 @@ TEST_CASE("beamlqr lqr with extreme weights writes no unproven J", "[cli][scalin
   // cost of 1e-302; now the run fails numerically, naming the limit, and writes nothing.
   const fs::path dir = fresh_temp_dir("lqr-extreme");
   const fs::path out = dir / "out";
-  for (const std::string& weights : {"1e-300,1e-300,1e300", "1e300,1e300,1e-300"}) {
-    const auto result = run_beamlqr("lqr --elements 10 --cost energy --layout field --weights " +
-                                    weights + " --out '" + out.string() + "'");
-    CAPTURE(weights, result.err);
+  for (const std::string& options :
+       {"--cost energy --layout field --weights 1e-300,1e-300,1e300",
+        "--cost energy --layout field --weights 1e300,1e300,1e-300",
+        "--cost l2 --layout field --weights 1e-200,1e-200,1e200", "--q 1e300 --r 1e-300",
+        "--q 1e-300 --r 1e300", "--scenario point --q 1e-300 --r 1e300"}) {
+    const auto result =
+        run_beamlqr("lqr --elements 10 " + options + " --out '" + out.string() + "'");
+    CAPTURE(options, result.err);
     if (result.status == 0) {
       // A success must be a proven one, with a J that its Lyapunov cost confirms.
       const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
