@@ -17,6 +17,7 @@
 #include "bindings.hpp"
 #include "option_names.hpp"
 #include "record_table.hpp"
+#include "study_bindings_common.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -206,14 +207,8 @@ void bind_kernel_convergence(py::module_& module) {
       .def_readonly("max_relative_residual", &KernelConvergenceResult::max_relative_residual,
                     "The worst structural LQR residual of the run.");
 
-  module.def(
-      "run_kernel_convergence_study",
-      [](const KernelConvergenceSpec& spec) {
-        const KernelConvergenceSpec copy = spec;  // Python may change `spec` meanwhile
-        const py::gil_scoped_release release;
-        return studies::run_kernel_convergence_study(copy);
-      },
-      kRunKernelConvergenceDoc, "spec"_a = defaults);
+  def_study_run(module, "run_kernel_convergence_study", &studies::run_kernel_convergence_study,
+                kRunKernelConvergenceDoc, defaults);
 }
 
 void bind_kernel_width(py::module_& module) {
@@ -273,14 +268,8 @@ void bind_kernel_width(py::module_& module) {
       .def_readonly("analytic_seconds", &KernelWidthResult::analytic_seconds, "Process CPU s.")
       .def_readonly("fem_seconds", &KernelWidthResult::fem_seconds);
 
-  module.def(
-      "run_kernel_width_study",
-      [](const KernelWidthSpec& spec) {
-        const KernelWidthSpec copy = spec;  // Python may change `spec` meanwhile
-        const py::gil_scoped_release release;
-        return studies::run_kernel_width_study(copy);
-      },
-      kRunKernelWidthDoc, "spec"_a = defaults);
+  def_study_run(module, "run_kernel_width_study", &studies::run_kernel_width_study,
+                kRunKernelWidthDoc, defaults);
 }
 
 }  // namespace

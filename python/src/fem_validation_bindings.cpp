@@ -15,6 +15,7 @@
 #include "bindings.hpp"
 #include "option_names.hpp"
 #include "record_table.hpp"
+#include "study_bindings_common.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -141,14 +142,8 @@ void bind_fem_validation(py::module_& module) {
            "'element_length_m', 'omega_fem', 'omega_analytic', 'relative_error', "
            "'rounding_bound', 'in_fit' (bool).");
 
-  module.def(
-      "run_fem_validation_study",
-      [](const FemValidationSpec& spec) {
-        const FemValidationSpec copy = spec;  // Python may change `spec` meanwhile
-        const py::gil_scoped_release release;
-        return studies::run_fem_validation_study(copy);
-      },
-      kRunFemValidationDoc, "spec"_a = defaults);
+  def_study_run(module, "run_fem_validation_study", &studies::run_fem_validation_study,
+                kRunFemValidationDoc, defaults);
 }
 
 }  // namespace beamlqr::python

@@ -17,6 +17,7 @@
 #include "beamlqr/studies/locality_law_study.hpp"
 #include "bindings.hpp"
 #include "option_names.hpp"
+#include "study_bindings_common.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -373,13 +374,8 @@ void bind_locality_law(py::module_& module) {
            "'optimal_decay_rate', 'damping_decay_rate', 'stiffness_damping_decay_rate', "
            "'analytic_optimal_decay_rate'. The columns of law_points.csv, plus J*.");
 
-  module.def(
-      "run_locality_law",
-      [](const LocalityLawSpec& spec) {
-        const py::gil_scoped_release release;
-        return studies::run_locality_law(spec);
-      },
-      kRunLocalityLawDoc, "spec"_a = defaults);
+  def_study_run(module, "run_locality_law", &studies::run_locality_law, kRunLocalityLawDoc,
+                defaults);
 
   const DecayRateCalibrationSpec calibration_defaults;
   py::class_<DecayRateCalibrationSpec>(module, "DecayRateCalibrationSpec",
@@ -433,13 +429,8 @@ void bind_locality_law(py::module_& module) {
       .def_readonly("relative_error", &DecayRateCalibration::relative_error,
                     "|decay_rate - target| / target.");
 
-  module.def(
-      "calibrate_decay_rate",
-      [](const DecayRateCalibrationSpec& spec) {
-        const py::gil_scoped_release release;
-        return studies::calibrate_decay_rate(spec);
-      },
-      kCalibrateDecayRateDoc, "spec"_a = calibration_defaults);
+  def_study_run(module, "calibrate_decay_rate", &studies::calibrate_decay_rate,
+                kCalibrateDecayRateDoc, calibration_defaults);
 }
 
 }  // namespace beamlqr::python

@@ -138,14 +138,8 @@ void bind_locality_study(py::module_& module) {
           "bands_table", [](const LocalityRow& row) { return band_table(row.bands); },
           "The bands as a dict of 1-D arrays (band_table).");
 
-  module.def(
-      "run_locality_study",
-      [](const LocalityStudySpec& spec) {
-        const LocalityStudySpec copy = spec;  // Python may change `spec` while the study runs
-        const py::gil_scoped_release release;
-        return studies::run_locality_study(copy);
-      },
-      kRunLocalityStudyDoc, "spec"_a = defaults);
+  def_study_run(module, "run_locality_study", &studies::run_locality_study, kRunLocalityStudyDoc,
+                defaults);
 
   module.def(
       "decentralized_rate_gain",

@@ -166,14 +166,7 @@ void bind_lqr_study(py::module_& module) {
           "bands_table", [](const LqrStudyResult& r) { return band_table(r.bands); },
           "The band trade-off as a dict of 1-D arrays (band_table).");
 
-  module.def(
-      "run_lqr_study",
-      [](const LqrStudySpec& spec) {
-        const LqrStudySpec copy = spec;  // Python may change `spec` while the study runs
-        const py::gil_scoped_release release;
-        return studies::run_lqr_study(copy);
-      },
-      kRunLqrStudyDoc, "spec"_a = defaults);
+  def_study_run(module, "run_lqr_study", &studies::run_lqr_study, kRunLqrStudyDoc, defaults);
 }
 
 }  // namespace beamlqr::python
