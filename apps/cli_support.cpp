@@ -198,4 +198,10 @@ std::string damping_text(const studies::BeamStudyOptions& setup) {
                        : to_string(DampingModel::modal(setup.parameters.damping_ratio));
 }
 
+std::string names_text(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : " | ") + name;
+  return text;
+}
+
 }  // namespace beamlqr::cli

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,22 @@ CLI::Option* add_real_option(CLI::App* sub, const std::string& name, std::option
 /// parse_int_list of positive integers ("5,10,20").
 [[nodiscard]] std::vector<int> parse_positive_int_list(const std::string& text,
                                                        const std::string& what);
+
+/// The value `parse(text)` of a library name table (to_string's inverse beside each enum),
+/// its std::invalid_argument prefixed with the option it came from ("lqr --method: unknown
+/// CARE method ..."): the command line never spells an enum's names itself.
+template <class Parse>
+[[nodiscard]] auto parse_named_option(const std::string& option, const std::string& text,
+                                      const Parse& parse) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(option + ": " + error.what());
+  }
+}
+
+/// "a | b | c": the names of a library name table, for an option's help.
+[[nodiscard]] std::string names_text(const std::vector<std::string>& names);
 
 /// Memory a run may use unless --max-memory says otherwise, GiB.
 inline constexpr double kDefaultMaxMemoryGib = 4.0;

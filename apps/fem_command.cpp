@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "study_run.hpp"
 #include "time_estimate.hpp"
 
 namespace beamlqr::cli {
@@ -81,21 +82,9 @@ std::vector<double> to_vector(const Eigen::VectorXd& values) {
   return {values.data(), values.data() + values.size()};
 }
 
-void run_fem(const FemOptions& options) {
-  require(!options.out.empty(), "fem: --out DIR is required");
-  const studies::FemValidationSpec requested = make_spec(options);
-  // The estimate first: a mesh far too large is refused with what it would need.
-  const double bytes = memory_estimate(requested);
-  require_memory(bytes, options.max_memory_gib, "fem");
-  requested.validate();
-  const double seconds = time_estimate(requested);
-  require_time(seconds, options.max_time_seconds, "fem");
-  io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
-  Progress progress("fem", options.quiet);
-  progress.step("modal solves of " + std::to_string(requested.convergence_elements.size() + 1) +
-                " meshes (about " + format_duration(seconds) + ")");
-  const studies::FemValidationResult result = studies::run_fem_validation_study(requested);
-  progress.step("writing " + options.out);
+// Stages the frequency, convergence, shape and MAC tables and returns the summary.
+nlohmann::json write_result(io::AtomicOutputDirectory& out,
+                            const studies::FemValidationResult& result) {
   const studies::FemValidationSpec& spec = result.spec;
   const fem::BeamParameters& parameters = spec.parameters;
   const char* bc_name = fem::to_string(spec.boundary_condition);
@@ -138,28 +127,45 @@ void run_fem(const FemOptions& options) {
   out.write("convergence_order.csv", orders.to_string());
   out.write("mode_shapes.csv", overlay.to_string());
   if (result.has_analytic_shapes()) out.write("mac.csv", mac_table.to_string());
-  write_summary(out,
-                {{"study", "fem"},
-                 {"units", "SI: omega in rad/s, x in m, mode shapes mass-normalised (1/sqrt(kg))"},
-                 {"boundary_condition", bc_name},
-                 {"elements", parameters.elements},
-                 {"parameters",
-                  {{"length", parameters.length},
-                   {"width", parameters.width},
-                   {"thickness", parameters.thickness},
-                   {"density", parameters.density},
-                   {"youngs_modulus", parameters.youngs_modulus},
-                   {"damping_ratio", parameters.damping_ratio}}},
-                 {"omega_fem", to_vector(result.omega_fem)},
-                 {"omega_analytic", to_vector(result.omega_analytic)},
-                 {"relative_error", to_vector(result.relative_error)},
-                 {"convergence_elements", spec.convergence_elements},
-                 {"convergence_order", to_vector(result.convergence_order)},
-                 {"mac", to_vector(result.mac)}},
-                {bytes, seconds});
-  out.commit();
-  progress.clear();
+  return nlohmann::json(
+      {{"study", "fem"},
+       {"units", "SI: omega in rad/s, x in m, mode shapes mass-normalised (1/sqrt(kg))"},
+       {"boundary_condition", bc_name},
+       {"elements", parameters.elements},
+       {"parameters",
+        {{"length", parameters.length},
+         {"width", parameters.width},
+         {"thickness", parameters.thickness},
+         {"density", parameters.density},
+         {"youngs_modulus", parameters.youngs_modulus},
+         {"damping_ratio", parameters.damping_ratio}}},
+       {"omega_fem", to_vector(result.omega_fem)},
+       {"omega_analytic", to_vector(result.omega_analytic)},
+       {"relative_error", to_vector(result.relative_error)},
+       {"convergence_elements", spec.convergence_elements},
+       {"convergence_order", to_vector(result.convergence_order)},
+       {"mac", to_vector(result.mac)}});
+}
 
+void run_fem(const FemOptions& options) {
+  require(!options.out.empty(), "fem: --out DIR is required");
+  const studies::FemValidationSpec requested = make_spec(options);
+  // The estimate first: a mesh far too large is refused with what it would need, before the
+  // spec's own checks (the dense solve's cap) could refuse it without.
+  const ResourceEstimate need{memory_estimate(requested), time_estimate(requested)};
+  require_memory(need.memory_bytes, options.max_memory_gib, "fem");
+  requested.validate();
+  const studies::FemValidationResult result = run_study(
+      "fem", limits_of(options), need,
+      [&](Progress& progress) {
+        progress.step("modal solves of " +
+                      std::to_string(requested.convergence_elements.size() + 1) +
+                      " meshes (about " + format_duration(need.seconds) + ")");
+        return studies::run_fem_validation_study(requested);
+      },
+      &write_result);
+  const fem::BeamParameters& parameters = result.spec.parameters;
+  const char* bc_name = fem::to_string(result.spec.boundary_condition);
   std::cout << "fem: " << bc_name << ", " << parameters.elements << " elements, "
             << result.omega_fem.size() << " modes\n"
             << "omega_1 = " << io::format_double(result.omega_fem(0)) << " rad/s (analytic "

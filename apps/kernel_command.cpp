@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 #include "beamlqr/io/atomic_output_directory.hpp"
 #include "beamlqr/io/csv_table.hpp"
 #include "beamlqr/io/number_format.hpp"
@@ -17,12 +18,12 @@
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "study_run.hpp"
 #include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
 
-using analytic::CostWeighting;
 using analytic::FeedbackKernel;
 
 struct KernelOptions {
@@ -65,9 +66,7 @@ studies::KernelStudySpec make_spec(const KernelOptions& options) {
   spec.truncation_orders = parse_positive_int_list(options.ntr, "kernel --ntr");
   spec.diagonal_points = parse_number_list(options.x0, "kernel --x0");
   spec.grid_points = options.grid;
-  require(options.cost == "state" || options.cost == "energy",
-          "kernel --cost: expected 'state' or 'energy', got '" + options.cost + "'");
-  spec.cost = options.cost == "state" ? CostWeighting::State : CostWeighting::Energy;
+  spec.cost = parse_named_option("kernel --cost", options.cost, &analytic::parse_cost_weighting);
   return spec;
 }
 
@@ -112,20 +111,9 @@ io::CsvTable profile_table(const studies::KernelProfiles& profiles) {
   return table;
 }
 
-void run_kernel(const KernelOptions& options) {
-  const studies::KernelStudySpec requested = make_spec(options);
-  requested.validate();
-  const double bytes = memory_estimate(requested);
-  require_memory(bytes, options.max_memory_gib, "kernel");
-  const double seconds = time_estimate(requested);
-  require_time(seconds, options.max_time_seconds, "kernel");
-  io::AtomicOutputDirectory out(options.out);  // refuses an unusable --out before computing
-  Progress progress("kernel", options.quiet);
-  progress.step("computing the kernels of " + std::to_string(requested.truncation_orders.size()) +
-                " truncation orders at " + std::to_string(requested.diagonal_points.size()) +
-                " points (about " + format_duration(seconds) + ")");
-  const studies::KernelStudyResult result = studies::run_kernel_study(requested);
-  progress.step("writing " + options.out);
+// Stages the profiles and metrics, returns the summary; the stdout table into `stdout_text`.
+nlohmann::json write_result(io::AtomicOutputDirectory& out,
+                            const studies::KernelStudyResult& result, std::string& stdout_text) {
   const studies::KernelStudySpec& spec = result.spec;
   const char* cost_name = analytic::to_string(spec.cost);
 
@@ -206,8 +194,8 @@ void run_kernel(const KernelOptions& options) {
     profile_files.push_back(file);
   }
   out.write("metrics.csv", metrics_table.to_string());
-  write_summary(
-      out,
+  stdout_text = stdout_table.to_string();
+  return nlohmann::json(
       {{"study", "kernel"},
        {"units", "normalised beam: unit length, EI = rho A = 1; kernels per unit length squared"},
        {"cost", cost_name},
@@ -223,11 +211,27 @@ void run_kernel(const KernelOptions& options) {
           "max_xi |K_reg(x0, xi) - green_coefficient G(x0, xi)|; for position with state "
           "cost this is |K_p - G/2|"}}},
        {"profile_files", profile_files},
-       {"kernels", kernels}},
-      {bytes, seconds});
-  out.commit();
-  progress.clear();
-  std::cout << stdout_table.to_string();
+       {"kernels", kernels}});
+}
+
+void run_kernel(const KernelOptions& options) {
+  const studies::KernelStudySpec requested = make_spec(options);
+  requested.validate();
+  const ResourceEstimate need{memory_estimate(requested), time_estimate(requested)};
+  std::string stdout_text;
+  (void)run_study(
+      "kernel", limits_of(options), need,
+      [&](Progress& progress) {
+        progress.step("computing the kernels of " +
+                      std::to_string(requested.truncation_orders.size()) +
+                      " truncation orders at " + std::to_string(requested.diagonal_points.size()) +
+                      " points (about " + format_duration(need.seconds) + ")");
+        return studies::run_kernel_study(requested);
+      },
+      [&](io::AtomicOutputDirectory& out, const studies::KernelStudyResult& result) {
+        return write_result(out, result, stdout_text);
+      });
+  std::cout << stdout_text;
 }
 
 }  // namespace

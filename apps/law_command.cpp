@@ -16,24 +16,22 @@
 
 #include "beamlqr/core/damping_model.hpp"
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 #include "beamlqr/io/atomic_output_directory.hpp"
 #include "beamlqr/io/csv_table.hpp"
 #include "beamlqr/io/number_format.hpp"
 #include "beamlqr/studies/locality_law_coupled.hpp"
 #include "beamlqr/studies/locality_law_study.hpp"
+#include "beamlqr/studies/study_estimate.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "study_run.hpp"
 #include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
-
-using analytic::InitialStates;
-
-constexpr InitialStates kInitialStates[] = {InitialStates::EqualAmplitude,
-                                            InitialStates::EqualEnergy};
 
 // Gauss-Legendre nodes per excited mode of the infinite beam's modes
 // (analytic::infinite_beam_modes: 20 on each of the m wavenumber cells).
@@ -106,16 +104,6 @@ std::vector<std::string> split_list(const std::string& text) {
   return parts;
 }
 
-InitialStates parse_initial_states(const std::string& text) {
-  std::string names;
-  for (const InitialStates states : kInitialStates) {
-    if (text == to_string(states)) return states;
-    names += (names.empty() ? "'" : ", '") + std::string(to_string(states)) + "'";
-  }
-  throw std::invalid_argument("law --initial-states: unknown initial states '" + text +
-                              "' (expected " + names + ")");
-}
-
 studies::LocalityLawSpec make_spec(const LawOptions& options) {
   studies::LocalityLawSpec spec;
   if (options.lambdas_given)
@@ -130,7 +118,8 @@ studies::LocalityLawSpec make_spec(const LawOptions& options) {
   }
   spec.initial_states.clear();
   for (const std::string& name : split_list(options.initial_states))
-    spec.initial_states.push_back(parse_initial_states(name));
+    spec.initial_states.push_back(
+        parse_named_option("law --initial-states", name, &analytic::parse_initial_states));
   spec.displacement_weight = options.displacement_weight;
   spec.velocity_weight = options.velocity_weight;
   spec.excited_modes = options.excited_modes;
@@ -222,9 +211,10 @@ double coupled_time_estimate(const studies::CoupledLawSpec& spec) {
   const double combinations = static_cast<double>(spec.costs.size() * spec.damping_models.size());
   double seconds = 0.0;
   for (const double lambda : spec.locality_numbers)
-    seconds += combinations * locality_run_seconds(studies::locality_law_elements(spec.law, lambda),
-                                                   static_cast<double>(spec.band_widths.size()) +
-                                                       kNodeLocalSearchAsBands);
+    seconds += combinations *
+               studies::dense_lqr_solves_seconds(
+                   studies::locality_law_elements(spec.law, lambda),
+                   1.0 + static_cast<double>(spec.band_widths.size()) + kNodeLocalSearchAsBands);
   return seconds;
 }
 
@@ -233,7 +223,7 @@ double coupled_memory_estimate(const studies::CoupledLawSpec& spec) {
   for (const double lambda : spec.locality_numbers)
     finest =
         std::max(finest, static_cast<double>(studies::locality_law_elements(spec.law, lambda)));
-  return dense_lqr_bytes(finest);
+  return studies::dense_lqr_bytes(finest);
 }
 
 nlohmann::json finite_or_null(double value) {
@@ -250,29 +240,11 @@ nlohmann::json evaluation_json(const studies::LawEvaluation& e) {
           {"stiffness_damping_k", finite_or_null(e.stiffness_damping.position_gain)}};
 }
 
-void run_law(const LawOptions& options) {
-  const studies::LocalityLawSpec spec = make_spec(options);
-  const std::optional<studies::CoupledLawSpec> coupled_spec = make_coupled_spec(options, spec);
-  const double bytes =
-      std::max(memory_estimate(spec), coupled_spec ? coupled_memory_estimate(*coupled_spec) : 0.0);
-  require_memory(bytes, options.max_memory_gib, "law");
-  const double seconds =
-      time_estimate(spec) + (coupled_spec ? coupled_time_estimate(*coupled_spec) : 0.0);
-  require_time(seconds, options.max_time_seconds, "law");
-  io::AtomicOutputDirectory out(options.out);
-  Progress progress("law", options.quiet);
-  progress.step(std::to_string(static_cast<long>(points_of(spec))) + " points on " +
-                std::to_string(meshes_of(spec).size()) + " meshes (about " +
-                format_duration(seconds) + ")");
-  const studies::LocalityLawResult result = studies::run_locality_law(spec);
-  std::vector<studies::CoupledLawPoint> coupled;
-  if (coupled_spec) {
-    progress.step("coupled checks: bands and node-local loads at " +
-                  std::to_string(coupled_spec->locality_numbers.size()) + " Lambda");
-    coupled = studies::run_coupled_law(*coupled_spec);
-  }
-  progress.step("writing " + options.out);
-
+// Stages the points, thresholds, matched laws and coupled checks; returns the summary.
+nlohmann::json write_result(io::AtomicOutputDirectory& out, const studies::LocalityLawSpec& spec,
+                            const std::optional<studies::CoupledLawSpec>& coupled_spec,
+                            const studies::LocalityLawResult& result,
+                            const std::vector<studies::CoupledLawPoint>& coupled) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto finite = [nan](double value) { return std::isfinite(value) ? value : nan; };
   std::vector<std::string> point_header = {"cost",    "damping",       "initial_states",
@@ -467,18 +439,46 @@ void run_law(const LawOptions& options) {
   out.write("law_thresholds.csv", thresholds.to_string());
   out.write("law_matched.csv", matched.to_string());
   if (coupled_spec) out.write("law_coupled.csv", coupled_table.to_string());
-  write_summary(out,
-                {{"study", "law"},
-                 {"target_decay_rate", spec.target_decay_rate},
-                 {"max_refinement_change", finite_or_null(result.max_refinement_change)},
-                 {"thresholds", threshold_json},
-                 {"matched", matched_json},
-                 {"coupled", coupled_json},
-                 {"points", point_json}},
-                {bytes, seconds});
-  out.commit();
-  progress.clear();
-  std::cout << "law: " << result.points.size() << " points and " << result.thresholds.size()
+  return nlohmann::json({{"study", "law"},
+                         {"target_decay_rate", spec.target_decay_rate},
+                         {"max_refinement_change", finite_or_null(result.max_refinement_change)},
+                         {"thresholds", threshold_json},
+                         {"matched", matched_json},
+                         {"coupled", coupled_json},
+                         {"points", point_json}});
+}
+
+void run_law(const LawOptions& options) {
+  const studies::LocalityLawSpec spec = make_spec(options);
+  const std::optional<studies::CoupledLawSpec> coupled_spec = make_coupled_spec(options, spec);
+  const double bytes =
+      std::max(memory_estimate(spec), coupled_spec ? coupled_memory_estimate(*coupled_spec) : 0.0);
+  const double seconds =
+      time_estimate(spec) + (coupled_spec ? coupled_time_estimate(*coupled_spec) : 0.0);
+  const ResourceEstimate need{bytes, seconds};
+  // The sweep and, when asked, the coupled checks (CoupledLawSpec): one result.
+  struct LawRun {
+    studies::LocalityLawResult result;
+    std::vector<studies::CoupledLawPoint> coupled;
+  };
+  const LawRun run = run_study(
+      "law", limits_of(options), need,
+      [&](Progress& progress) {
+        progress.step(std::to_string(static_cast<long>(points_of(spec))) + " points on " +
+                      std::to_string(meshes_of(spec).size()) + " meshes (about " +
+                      format_duration(need.seconds) + ")");
+        LawRun computed{studies::run_locality_law(spec), {}};
+        if (coupled_spec) {
+          progress.step("coupled checks: bands and node-local loads at " +
+                        std::to_string(coupled_spec->locality_numbers.size()) + " Lambda");
+          computed.coupled = studies::run_coupled_law(*coupled_spec);
+        }
+        return computed;
+      },
+      [&](io::AtomicOutputDirectory& out, const LawRun& computed) {
+        return write_result(out, spec, coupled_spec, computed.result, computed.coupled);
+      });
+  std::cout << "law: " << run.result.points.size() << " points and " << run.result.thresholds.size()
             << " thresholds written to " << options.out << "\n";
 }
 
@@ -501,8 +501,9 @@ void add_law_command(CLI::App& app, CommandRun& chosen) {
                   "external, kelvin-voigt, rayleigh with ratio 5e-5 at modes 1 (and 15))")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sub->add_option("--initial-states", options->initial_states,
-                  "initial-state metrics: equal-amplitude, equal-energy")
+  sub->add_option(
+         "--initial-states", options->initial_states,
+         "initial-state metrics, some of: " + names_text(names_of(analytic::kInitialStates)))
       ->capture_default_str();
   add_real_option(sub, "--displacement-weight", options->displacement_weight,
                   "a of the cost int (a w^2 [or a w_xx^2] + b w_t^2 + c u^2) dx dt");

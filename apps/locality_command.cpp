@@ -14,10 +14,12 @@
 #include "beamlqr/io/atomic_output_directory.hpp"
 #include "beamlqr/io/csv_table.hpp"
 #include "beamlqr/studies/locality_study.hpp"
+#include "beamlqr/studies/study_estimate.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "study_run.hpp"
 #include "time_estimate.hpp"
 
 namespace beamlqr::cli {
@@ -71,28 +73,14 @@ studies::LocalityStudySpec make_spec(const LocalityOptions& options) {
   return spec;
 }
 
-// Bytes at the peak: the dense LQR of the largest mesh (the case x mesh runs come one after
-// another, only their rows are kept) and the bands table.
-double memory_estimate(const studies::LocalityStudySpec& spec) {
+// What the run needs: the study's estimate (studies/study_estimate.hpp) and the bands table.
+ResourceEstimate resource_estimate(const studies::LocalityStudySpec& spec) {
   constexpr double kBandColumns = 12.0;
   const double runs = static_cast<double>(spec.cases.size() * spec.elements.size());
-  return dense_lqr_bytes(*std::max_element(spec.elements.begin(), spec.elements.end())) +
-         csv_table_bytes(runs * static_cast<double>(spec.half_widths.size()), kBandColumns);
-}
-
-// Seconds of one case x mesh run: its Riccati equation and bands, and the responses of the LQR
-// and of u = -c w_t, counted as one more band's solves (measured: the two responses at 100
-// elements add less than their propagation rate predicts, 11.1 s against 11.6 s before them,
-// for `--elements 100 --cases paper/nodal,l2/field`).
-double run_seconds(double elements, const studies::LocalityStudySpec& spec) {
-  return locality_run_seconds(elements, static_cast<double>(spec.half_widths.size()) + 1.0);
-}
-
-// Seconds on one core: every case x mesh run, one after another.
-double time_estimate(const studies::LocalityStudySpec& spec) {
-  double seconds = 0.0;
-  for (const int elements : spec.elements) seconds += run_seconds(elements, spec);
-  return static_cast<double>(spec.cases.size()) * seconds;
+  const studies::StudyEstimate study = studies::estimate(spec);
+  return {study.bytes +
+              csv_table_bytes(runs * static_cast<double>(spec.half_widths.size()), kBandColumns),
+          study.seconds};
 }
 
 // The study's rows, one case x mesh run at a time (in the study's order) so that the progress
@@ -108,9 +96,9 @@ std::vector<studies::LocalityRow> run_with_progress(const studies::LocalityStudy
       progress.step(locality_case.name + ", " + std::to_string(elements) + " elements (" +
                     std::to_string(rows.size() + 1) + "/" + std::to_string(runs) + ", about " +
                     format_duration(left) + " left)");
-      left = std::max(0.0, left - run_seconds(elements, spec));
       one.cases = {locality_case};
       one.elements = {elements};
+      left = std::max(0.0, left - studies::estimate(one).seconds);
       rows.push_back(std::move(studies::run_locality_study(one).front()));
     }
   }
@@ -130,17 +118,9 @@ nlohmann::json speed_json(const studies::ControllerSpeed& speed) {
           {"peak_control_effort", speed.peak_control_effort}};
 }
 
-void run_locality(const LocalityOptions& options) {
-  const studies::LocalityStudySpec spec = make_spec(options);
-  const double bytes = memory_estimate(spec);
-  require_memory(bytes, options.max_memory_gib, "locality");
-  const double seconds = time_estimate(spec);
-  require_time(seconds, options.max_time_seconds, "locality");
-  io::AtomicOutputDirectory out(options.out);
-  Progress progress("locality", options.quiet);
-  const std::vector<studies::LocalityRow> rows = run_with_progress(spec, seconds, progress);
-  progress.step("writing " + options.out);
-
+// Stages the two tables and returns the summary.
+nlohmann::json write_rows(io::AtomicOutputDirectory& out, const studies::LocalityStudySpec& spec,
+                          const std::vector<studies::LocalityRow>& rows) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto finite = [nan](double value) { return std::isfinite(value) ? value : nan; };
   io::CsvTable bands({"case", "elements", "half_width_nodes", "half_width_m", "stabilizing",
@@ -198,13 +178,20 @@ void run_locality(const LocalityOptions& options) {
   }
   out.write("locality_bands.csv", bands.to_string());
   out.write("locality_gains.csv", gains.to_string());
-  write_summary(out,
-                {{"study", "locality"},
-                 {"damping", damping_text(spec.cases.front().setup)},
-                 {"rows", summary_rows}},
-                {bytes, seconds});
-  out.commit();
-  progress.clear();
+  return {{"study", "locality"},
+          {"damping", damping_text(spec.cases.front().setup)},
+          {"rows", summary_rows}};
+}
+
+void run_locality(const LocalityOptions& options) {
+  const studies::LocalityStudySpec spec = make_spec(options);
+  const ResourceEstimate need = resource_estimate(spec);
+  const std::vector<studies::LocalityRow> rows = run_study(
+      "locality", limits_of(options), need,
+      [&](Progress& progress) { return run_with_progress(spec, need.seconds, progress); },
+      [&](io::AtomicOutputDirectory& out, const std::vector<studies::LocalityRow>& written) {
+        return write_rows(out, spec, written);
+      });
   std::cout << "locality: " << rows.size() << " case x mesh runs written to " << options.out
             << "\n";
 }

@@ -1,11 +1,12 @@
 // beamlqr lqr: the control studies of the paper's Section 3.4 on the finite element beam,
 // as studies::run_lqr_study (lqr_study.hpp); this file only parses the options into a spec
-// and writes the result.
-//   distributed  3.4.1: a force and a torque at every free node (--layout field: a control
-//                field in the Hermite basis instead)
-//   point        3.4.2: point forces at 1/3, 1/2, 2/3 L
-//   collocated   3.4.3: u_i = -g_i dw/dt(x_i) at the point actuators, g_i inherited from the
-//                point LQR's nodal velocity gains (eq. 44), plus the best single gain scale
+// and writes the result. The actuator layout and the controller are the spec's:
+//   --layout nodal      3.4.1: a force and a torque at every free node (the default)
+//   --layout field      a control field in the Hermite basis instead
+//   --layout point      3.4.2: point forces at 1/3, 1/2, 2/3 L
+//   --controller collocated (with --layout point)  3.4.3: u_i = -g_i dw/dt(x_i) at the point
+//                actuators, g_i inherited from the point LQR's nodal velocity gains (eq. 44),
+//                plus the best single gain scale
 // --cost paper weighs the modal coordinates (Q = diag(I, q I), R = r I); --cost l2 and
 // --cost energy are the consistent discretisations of field costs (--weights a,b,c).
 #include <algorithm>
@@ -20,6 +21,9 @@
 #include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/mode_normalization.hpp"
+#include "beamlqr/core/name_table.hpp"
+#include "beamlqr/core/overloaded.hpp"
 #include "beamlqr/io/atomic_output_directory.hpp"
 #include "beamlqr/io/csv_table.hpp"
 #include "beamlqr/io/number_format.hpp"
@@ -27,32 +31,30 @@
 #include "beamlqr/studies/closed_loop_study.hpp"
 #include "beamlqr/studies/lqr_study.hpp"
 #include "beamlqr/studies/nodal_gains.hpp"
+#include "beamlqr/studies/study_estimate.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "memory_estimate.hpp"
 #include "progress.hpp"
+#include "study_run.hpp"
 #include "time_estimate.hpp"
 
 namespace beamlqr::cli {
 namespace {
 
-// The study's time relative to the distributed scenario's (time_estimate.hpp): point forces
-// add the gain profiles between nodes, the collocated controller its gain-scale sweep.
-constexpr double kPointScenarioTime = 1.4;
-constexpr double kCollocatedScenarioTime = 2.2;
 // Inputs written one column each to control.csv (the distributed case has ~100).
 constexpr Eigen::Index kMaxInputColumns = 10;
 
 struct LqrOptions {
-  std::string scenario = "distributed";
-  std::string layout;  // empty: the scenario's
+  std::string layout = "nodal";
+  std::string controller = "lqr";
   std::string cost = "paper";
   std::string damping;  // Table 1's modal ratio unless given
   std::string weights;  // empty: the cost's defaults
   std::string boundary_condition = "clamped-clamped";
   int elements = 50;
   std::string method = "schur";
-  std::optional<double> velocity_weight;  // empty: the scenario's
+  std::optional<double> velocity_weight;  // empty: the layout's
   std::optional<double> input_weight;
   std::string actuators = "1/3,1/2,2/3";
   bool actuators_given = false;
@@ -67,57 +69,57 @@ struct LqrOptions {
   std::string out;
 };
 
-// Bytes at the peak: the dense LQR, and the closed, open and saturated responses (states,
-// inputs and nodal deflection at every sample) with their CSVs of ~20 columns.
-double memory_estimate(const LqrOptions& options) {
-  const double states = 4.0 * (options.elements + 1);
-  const double nodes = options.elements + 1.0;
-  constexpr double kResponses = 3.0;
+// What the run needs: the study's estimate (studies/study_estimate.hpp) and the tables of
+// ~20 columns written at every response sample.
+ResourceEstimate resource_estimate(const studies::LqrStudySpec& spec) {
   constexpr double kCsvColumns = 20.0;
-  return dense_lqr_bytes(options.elements) +
-         sizeof(double) * kResponses * options.samples * (2.0 * states + nodes) +
-         csv_table_bytes(options.samples, kCsvColumns);
+  const studies::StudyEstimate study = studies::estimate(spec);
+  return {study.bytes + csv_table_bytes(spec.response.samples, kCsvColumns), study.seconds};
 }
 
-// Seconds on one core: the dense study, its response samples and the saturated simulation.
-double time_estimate(const LqrOptions& options) {
-  const double scenario = options.scenario == "collocated" ? kCollocatedScenarioTime
-                          : options.scenario == "point"    ? kPointScenarioTime
-                                                           : 1.0;
-  double seconds = dense_lqr_study_seconds(options.elements, scenario) +
-                   response_samples_seconds(options.elements, options.samples);
-  if (options.saturation)
-    seconds += saturated_simulation_seconds(options.elements, options.horizon);
-  return seconds;
+// --layout, with --actuators the positions of point forces (and of nothing else).
+studies::ActuatorLayout parse_layout(const LqrOptions& options) {
+  const studies::ActuatorLayout named =
+      parse_named_option("lqr --layout", options.layout, &studies::parse_actuator_layout);
+  const auto no_positions = [&](const auto& layout) -> studies::ActuatorLayout {
+    require(!options.actuators_given,
+            "lqr: --actuators applies only to point forces, not to --layout " + options.layout);
+    return layout;
+  };
+  return std::visit(
+      Overloaded{[&](const studies::NodalLoads& layout) { return no_positions(layout); },
+                 [&](const studies::ControlField& layout) { return no_positions(layout); },
+                 [&](const studies::PointForces&) -> studies::ActuatorLayout {
+                   return studies::PointForces{
+                       parse_number_list(options.actuators, "lqr --actuators")};
+                 }},
+      named);
 }
 
-control::CareMethod parse_method(const std::string& text) {
-  try {
-    return control::parse_care_method(text);
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(std::string("lqr: --method: ") + error.what());
-  }
-}
-
-fem::ModeNormalization parse_normalization(const std::string& text) {
-  if (text == "mass") return fem::ModeNormalization::MassNormalized;
-  if (text == "unit-max") return fem::ModeNormalization::UnitMaximum;
-  throw std::invalid_argument("lqr: unknown --normalization '" + text +
-                              "' (expected 'mass' or 'unit-max')");
-}
-
-// The layout: the scenario's (nodal loads, or point forces), or --layout where it agrees.
-studies::ActuatorLayout parse_layout(const LqrOptions& options, bool point_scenario) {
-  const std::string name =
-      options.layout.empty() ? (point_scenario ? "point" : "nodal") : options.layout;
-  const bool point_layout = name == "point";
-  require(point_layout == point_scenario || !(name == "nodal" || name == "field" || point_layout),
-          "lqr: --layout " + name + " does not fit --scenario " + options.scenario +
-              " (distributed: nodal or field; point and collocated: point)");
-  require(point_layout || !options.actuators_given,
-          "lqr: --actuators applies only to point forces, not to --layout " + name);
-  if (!point_layout) return studies::parse_actuator_layout(name);
-  return studies::PointForces{parse_number_list(options.actuators, "lqr --actuators")};
+// --controller: the LQR, or the collocated feedback at point forces (Section 3.4.3).
+studies::StudyController parse_controller(const LqrOptions& options,
+                                          const studies::ActuatorLayout& layout) {
+  const studies::StudyController controller =
+      parse_named_option("lqr --controller", options.controller, &studies::parse_study_controller);
+  const bool at_points = std::visit(Overloaded{[](const studies::NodalLoads&) { return false; },
+                                               [](const studies::ControlField&) { return false; },
+                                               [](const studies::PointForces&) { return true; }},
+                                    layout);
+  std::visit(Overloaded{[](const studies::LqrController&) {},
+                        [&](const studies::CollocatedController&) {
+                          require(at_points,
+                                  "lqr: --controller collocated feeds back the velocity at point "
+                                  "forces: it needs --layout point, not --layout " +
+                                      options.layout);
+                        },
+                        [&](const studies::BandedLqrController&) {
+                          throw std::invalid_argument(
+                              "lqr: --controller " + options.controller +
+                              " takes a band half width the command line does not set; the "
+                              "LQR's band trade-off is in band_tradeoff.csv");
+                        }},
+             controller);
+  return controller;
 }
 
 studies::StudyCost parse_cost(const LqrOptions& options) {
@@ -133,7 +135,8 @@ studies::StudyCost parse_cost(const LqrOptions& options) {
     }
     paper->velocity_weight = options.velocity_weight;
     paper->input_weight = options.input_weight;
-    paper->normalization = parse_normalization(options.normalization);
+    paper->normalization =
+        parse_named_option("lqr --normalization", options.normalization, &parse_mode_normalization);
     return cost;
   }
   require(!options.velocity_weight && !options.input_weight,
@@ -155,19 +158,15 @@ studies::StudyCost parse_cost(const LqrOptions& options) {
 
 // Everything the user typed, checked before any file is staged.
 studies::LqrStudySpec make_spec(const LqrOptions& options) {
-  const bool collocated = options.scenario == "collocated";
-  require(collocated || options.scenario == "distributed" || options.scenario == "point",
-          "lqr: unknown --scenario '" + options.scenario +
-              "' (expected 'distributed', 'point' or 'collocated')");
-  const bool point = collocated || options.scenario == "point";
   studies::LqrStudySpec spec;
   spec.setup.parameters.elements = options.elements;
   spec.setup.boundary_condition = fem::parse_boundary_condition(options.boundary_condition);
-  spec.setup.layout = parse_layout(options, point);
+  spec.setup.layout = parse_layout(options);
+  spec.controller = parse_controller(options, spec.setup.layout);
   spec.setup.cost = parse_cost(options);
   apply_damping_option(options.damping, spec.setup);
-  if (collocated) spec.controller = studies::CollocatedController{};
-  spec.care.method = parse_method(options.method);
+  spec.care.method =
+      parse_named_option("lqr --method", options.method, &control::parse_care_method);
   require(std::isfinite(options.horizon) && options.horizon > 0.0,
           "lqr: --horizon must be positive, got " + std::to_string(options.horizon));
   // parse_number gives finite values only: an overflow is refused, not "no limit".
@@ -388,7 +387,6 @@ nlohmann::json summarize(const LqrOptions& options, const studies::LqrStudySpec&
   const studies::LqrProblem& problem = study.problem;
   const control::CareResult& lqr = result.lqr;
   nlohmann::json summary{{"study", "lqr"},
-                         {"scenario", options.scenario},
                          {"layout", studies::to_string(spec.setup.layout)},
                          {"damping", damping_text(spec.setup)},
                          {"controller", studies::to_string(spec.controller)},
@@ -403,7 +401,11 @@ nlohmann::json summarize(const LqrOptions& options, const studies::LqrStudySpec&
     summary["q"] = summary["cost"]["q"];
     summary["r"] = summary["cost"]["r"];
   }
-  if (!study.actuator_positions_m.empty()) summary["actuators_x_m"] = study.actuator_positions_m;
+  std::visit(Overloaded{[](const studies::NodalLoads&) {}, [](const studies::ControlField&) {},
+                        [&](const studies::PointForces&) {
+                          summary["actuators_x_m"] = study.actuator_positions_m;
+                        }},
+             study.layout);
   const studies::ControllerPerformance& performance = result.performance;
   summary["J"] = result.J;
   summary["J_lyapunov"] = performance.J;
@@ -454,30 +456,29 @@ nlohmann::json summarize(const LqrOptions& options, const studies::LqrStudySpec&
 
 void run_lqr(const LqrOptions& options) {
   const studies::LqrStudySpec spec = make_spec(options);
-  const double bytes = memory_estimate(options);
-  require_memory(bytes, options.max_memory_gib, "lqr");
-  const double seconds = time_estimate(options);
-  require_time(seconds, options.max_time_seconds, "lqr");
-  io::AtomicOutputDirectory out(options.out);
-  Progress progress("lqr", options.quiet);
-  progress.step(std::string("Riccati equation, responses") +
-                (spec.saturation_limit < std::numeric_limits<double>::infinity()
-                     ? " and the saturated simulation"
-                     : "") +
-                " (about " + format_duration(seconds) + ")");
-  const studies::LqrStudyResult result = studies::run_lqr_study(spec);
-  progress.step("writing " + options.out);
-  nlohmann::json summary = summarize(options, spec, result);
-  if (result.collocated) write_collocated(out, result, summary);
-  write_response(out, result);
-  if (result.gain_maps.blocks) write_gain_blocks(out, *result.gain_maps.blocks);
-  if (result.gain_maps.profiles) write_gain_profiles(out, result.study, *result.gain_maps.profiles);
-  write_locality(out, result.gain_maps);
-  if (!result.bands.empty()) summary["band_tradeoff"] = write_band_tradeoff(out, result.bands);
-  write_summary(out, summary, {bytes, seconds});
-  out.commit();
-  progress.clear();
-  std::cout << options.scenario << ", " << options.elements << " elements, "
+  const ResourceEstimate need = resource_estimate(spec);
+  const studies::LqrStudyResult result = run_study(
+      "lqr", limits_of(options), need,
+      [&](Progress& progress) {
+        progress.step(std::string("Riccati equation, responses") +
+                      (spec.saturation_limit < std::numeric_limits<double>::infinity()
+                           ? " and the saturated simulation"
+                           : "") +
+                      " (about " + format_duration(need.seconds) + ")");
+        return studies::run_lqr_study(spec);
+      },
+      [&](io::AtomicOutputDirectory& out, const studies::LqrStudyResult& run) {
+        nlohmann::json summary = summarize(options, spec, run);
+        if (run.collocated) write_collocated(out, run, summary);
+        write_response(out, run);
+        if (run.gain_maps.blocks) write_gain_blocks(out, *run.gain_maps.blocks);
+        if (run.gain_maps.profiles) write_gain_profiles(out, run.study, *run.gain_maps.profiles);
+        write_locality(out, run.gain_maps);
+        if (!run.bands.empty()) summary["band_tradeoff"] = write_band_tradeoff(out, run.bands);
+        return summary;
+      });
+  std::cout << studies::to_string(spec.setup.layout) << " layout, "
+            << studies::to_string(spec.controller) << ", " << options.elements << " elements, "
             << studies::to_string(spec.setup.cost) << " cost: J = " << result.J
             << (result.collocated
                     ? " (J / J_LQR = " + std::to_string(result.performance.J / result.J_lqr) + ")"
@@ -495,16 +496,18 @@ void add_lqr_command(CLI::App& app, CommandRun& chosen) {
   auto options = std::make_shared<LqrOptions>();
   CLI::App* sub = app.add_subcommand("lqr",
                                      "Control studies of the finite element beam "
-                                     "(paper Section 3.4): LQR with distributed or "
+                                     "(paper Section 3.4): LQR with nodal, field or "
                                      "point actuators, the collocated decentralized "
                                      "controller; J, response, gain locality");
-  sub->add_option("--scenario", options->scenario,
-                  "distributed | point | collocated (velocity feedback at the "
-                  "point actuators)")
-      ->capture_default_str();
   sub->add_option("--layout", options->layout,
-                  "actuators: nodal (a force and a torque at every free node) | field (a "
-                  "control field in the Hermite basis) | point (default: the scenario's)");
+                  "actuators: " + names_text(alternative_names<studies::ActuatorLayout>()) +
+                      " (nodal: a force and a torque at every free node; field: a control "
+                      "field in the Hermite basis; point: point forces at --actuators)")
+      ->capture_default_str();
+  sub->add_option("--controller", options->controller,
+                  "lqr (the optimal state feedback) | collocated (velocity feedback at the "
+                  "point actuators, gains inherited from the LQR; needs --layout point)")
+      ->capture_default_str();
   add_damping_option(sub, options->damping);
   sub->add_option("--cost", options->cost,
                   "paper (modal weights, --q, --r) | l2 (int rho A (a w^2 + b w_t^2 + c u^2)) | "
@@ -519,13 +522,14 @@ void add_lqr_command(CLI::App& app, CommandRun& chosen) {
       ->transform(decimal_integer())
       ->capture_default_str()
       ->check(CLI::Range(3, std::numeric_limits<int>::max()));
-  sub->add_option("--method", options->method, "CARE method: schur | sign-function | doubling")
+  sub->add_option("--method", options->method,
+                  "CARE method: " + names_text(names_of(control::kCareMethods)))
       ->capture_default_str();
   add_real_option(sub, "--q", options->velocity_weight,
                   "velocity weight w in Q = diag(I, w I) (default: 0.01 "
-                  "distributed, 0.1 point)");
+                  "nodal and field, 0.1 point)");
   add_real_option(sub, "--r", options->input_weight,
-                  "input weight r in R = r I (default: 0.01 distributed, 0.1 point)");
+                  "input weight r in R = r I (default: 0.01 nodal and field, 0.1 point)");
   CLI::Option* actuators =
       sub->add_option("--actuators", options->actuators,
                       "point force positions as fractions of L in (0, 1), e.g. 1/3,1/2,2/3")
@@ -537,7 +541,9 @@ void add_lqr_command(CLI::App& app, CommandRun& chosen) {
       ->check(CLI::Range(2, 100000));
   CLI::Option* normalization =
       sub->add_option("--normalization", options->normalization,
-                      "modal normalisation of x = (q_m, q_m') of --cost paper: mass | unit-max")
+                      "modal normalisation of x = (q_m, q_m') of --cost paper: " +
+                          names_text({to_string(ModeNormalization::MassNormalized),
+                                      to_string(ModeNormalization::UnitMaximum)}))
           ->capture_default_str();
   add_real_option(sub, "--saturation", options->saturation,
                   "actuator limit (N or N m): also simulate u = sat(-F x) with GSL rk8pd "

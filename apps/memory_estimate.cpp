@@ -20,12 +20,6 @@ double dense_matrices_bytes(double count, double order) {
   return count * sizeof(double) * order * order;
 }
 
-double dense_lqr_bytes(double elements) {
-  const double states = 4.0 * (elements + 1.0);    // w and w' at every node, and their rates
-  constexpr double kHamiltonianWorkspaces = 12.0;  // Schur form, basis, reordering, refinement
-  return dense_matrices_bytes(kHamiltonianWorkspaces, 2.0 * states);
-}
-
 double dense_modal_solve_bytes(double dofs) {
   constexpr double kModalSolveMatrices = 6.0;
   return dense_matrices_bytes(kModalSolveMatrices, dofs);

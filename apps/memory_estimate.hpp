@@ -13,11 +13,6 @@ namespace beamlqr::cli {
 /// `count` dense matrices of order `order`.
 [[nodiscard]] double dense_matrices_bytes(double count, double order);
 
-/// The dense LQR of the finite element beam with `elements` elements (4 (N_e + 1) states at
-/// most): the Hamiltonian of twice that order and the workspaces of its Schur form,
-/// reordering and refinement.
-[[nodiscard]] double dense_lqr_bytes(double elements);
-
 /// The dense symmetric generalized eigenproblem of `dofs` degrees of freedom, all modes and
 /// shapes (fem::compute_modal_model): the stiffness, its Cholesky factor, the reduced mass, the
 /// eigensolver's vectors and workspace, the shapes.

@@ -6,14 +6,6 @@ namespace beamlqr::cli {
 namespace {
 
 // Rates fitted on the reference machine, one core, rounded up: seconds per unit of work.
-constexpr double kLqrStudyPerStateCubed = 5.0e-8;
-// rk8pd's products stream the dense closed loop from memory: the rate of ~4000 states (a
-// loop that fits the cache runs several times faster).
-constexpr double kCrossCheckPerPeriodStateSquared = 2.2e-8;
-constexpr double kResponsePerSampleStateSquared = 3.0e-9;
-constexpr double kLocalityPerStateCubedPerSolve = 1.5e-8;
-constexpr double kSaturatedPerElementCubedPerSecond = 1.1e-5;
-constexpr double kSaturatedPerElementFourthPerSecond = 5.9e-7;
 constexpr double kStructuralLqrPerDofCubed = 1.2e-8;
 constexpr double kModalSolvePerDofCubed = 1.2e-9;
 // The locality law's meshes: fem::compute_modal_model timed alone (dev build, one OpenBLAS
@@ -27,42 +19,9 @@ constexpr double kModalEvaluationPerTerm = 3.0e-8;
 constexpr double kRootSeconds = 5.0e-6;
 
 double cube(double value) { return value * value * value; }
-double fourth(double value) { return cube(value) * value; }
-double states(double elements) { return 4.0 * elements; }  // w, w' at the free nodes, rates
 double dofs(double elements) { return 2.0 * elements; }
 
-// Periods of the highest mode in the cross-check window: omega_max ~ 45.8 N_e^2 rad/s for
-// the paper's beam (Table 1), and the window is min(0.02 s, 400 periods).
-double cross_check_periods(double elements) {
-  constexpr double kHighestFrequencyPerElementSquared = 45.8;
-  constexpr double kWindowSeconds = 0.02;
-  constexpr double kMaxPeriods = 400.0;
-  constexpr double kTwoPi = 6.283185307179586;
-  const double periods =
-      kWindowSeconds * kHighestFrequencyPerElementSquared * elements * elements / kTwoPi;
-  return periods < kMaxPeriods ? periods : kMaxPeriods;
-}
-
 }  // namespace
-
-double dense_lqr_study_seconds(double elements, double scenario_factor) {
-  return scenario_factor * kLqrStudyPerStateCubed * cube(states(elements)) +
-         kCrossCheckPerPeriodStateSquared * cross_check_periods(elements) * states(elements) *
-             states(elements);
-}
-
-double response_samples_seconds(double elements, double samples) {
-  return kResponsePerSampleStateSquared * samples * states(elements) * states(elements);
-}
-
-double locality_run_seconds(double elements, double half_widths) {
-  return kLocalityPerStateCubedPerSolve * (1.0 + half_widths) * cube(states(elements));
-}
-
-double saturated_simulation_seconds(double elements, double horizon) {
-  return horizon * (kSaturatedPerElementCubedPerSecond * cube(elements) +
-                    kSaturatedPerElementFourthPerSecond * fourth(elements));
-}
 
 double structural_lqr_seconds(double elements) {
   return kStructuralLqrPerDofCubed * cube(dofs(elements));

@@ -1,33 +1,15 @@
 #pragma once
 /// @file
 /// Estimates of the time a command takes, in seconds on one core, computed from its options
-/// before anything runs; require_time (cli_support.hpp) compares them with --max-time. Each is
-/// a count of the run's dominant work times a rate fitted on the reference machine (one core,
-/// x86-64 with AVX2, OpenBLAS): scripts/check-estimates prints every estimate beside the
-/// measured time, and the CLI's documentation records that comparison.
+/// before anything runs, for the studies whose estimate is not yet the library's
+/// (studies/study_estimate.hpp: the LQR and locality studies); require_time (cli_support.hpp)
+/// compares them with --max-time. Each is a count of the run's dominant work times a rate fitted on
+/// the reference machine (one core, x86-64 with AVX2, OpenBLAS): scripts/check-estimates prints
+/// every estimate beside the measured time, and the CLI's documentation records that comparison.
 
 #include <string>
 
 namespace beamlqr::cli {
-
-/// The dense LQR study of the finite element beam (Riccati equation, banded gains, responses),
-/// per state cubed (4 (N_e - 1) states for clamped ends), at the distributed scenario's fitted
-/// rate times `scenario_factor`; and its cross-check by GSL's rk8pd over the shorter of 0.02 s
-/// and 400 periods of the highest mode (lqr_study.hpp): steps ~ periods (~N_e^2 up to 52
-/// elements, then constant), a dense product each (~N_e^2).
-[[nodiscard]] double dense_lqr_study_seconds(double elements, double scenario_factor = 1.0);
-
-/// Propagating three responses (closed, open, cross-checked) to `samples` output times: a
-/// dense product per state and sample.
-[[nodiscard]] double response_samples_seconds(double elements, double samples);
-
-/// One cost x layout run of the locality sweep on `elements` elements (its Riccati equation and
-/// the three Lyapunov solves of each of `half_widths` bands).
-[[nodiscard]] double locality_run_seconds(double elements, double half_widths);
-
-/// The saturated closed loop integrated by GSL's rk8pd over `horizon` seconds: ~N_e^4 as the
-/// cross-check above (steps ~N_e^2, each ~N_e^2), with an N_e^3 term fitted beside it.
-[[nodiscard]] double saturated_simulation_seconds(double elements, double horizon);
 
 /// The structural LQR of the finite element beam (its factored-stiffness SVD and modal gains).
 [[nodiscard]] double structural_lqr_seconds(double elements);

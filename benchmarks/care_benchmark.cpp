@@ -31,9 +31,9 @@
 #include <vector>
 
 #include "beamlqr/control/care.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/control/detail/hamiltonian_balancing.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "dense_kernels.hpp"
-#include "hamiltonian_balancing.hpp"  // private (lib/src/control): the white-box floor row
 #include "npy_file.hpp"
 #include "real_schur.hpp"
 #include "run_benchmarks.hpp"
@@ -42,16 +42,21 @@
 namespace {
 
 using beamlqr::studies::LqrProblem;
-using beamlqr::studies::LqrScenario;
+// The benchmarks' scenario argument: 0 the paper's nodal loads, 1 its point forces.
+beamlqr::studies::ActuatorLayout layout_of(int scenario) {
+  if (scenario == 0) return beamlqr::studies::NodalLoads{};
+  return beamlqr::studies::PointForces{};
+}
 
-const LqrProblem& problem_for(LqrScenario scenario, int elements) {
+const LqrProblem& problem_for(int scenario, int elements) {
   static std::map<std::pair<int, int>, LqrProblem> cache;
-  const std::pair<int, int> key{static_cast<int>(scenario), elements};
+  const std::pair<int, int> key{scenario, elements};
   auto found = cache.find(key);
   if (found == cache.end()) {
     beamlqr::fem::BeamParameters parameters;
     parameters.elements = elements;
-    found = cache.emplace(key, beamlqr::studies::make_lqr_problem(scenario, parameters)).first;
+    found = cache.emplace(key, beamlqr::studies::make_lqr_problem(layout_of(scenario), parameters))
+                .first;
   }
   return found->second;
 }
@@ -66,9 +71,7 @@ void set_counters(benchmark::State& state, const LqrProblem& problem, double res
   state.SetComplexityN(static_cast<int64_t>(problem.A.rows()));
 }
 
-LqrScenario scenario_of(const benchmark::State& state) {
-  return state.range(1) == 0 ? LqrScenario::Distributed : LqrScenario::Point;
-}
+int scenario_of(const benchmark::State& state) { return static_cast<int>(state.range(1)); }
 
 // solve_care with `method`; with `refine` false, no Newton-Kleinman step: with
 // estimate_condition also false, the least a complete solve of that method does.
@@ -253,8 +256,7 @@ int export_problems(const std::filesystem::path& directory) {
   std::filesystem::create_directories(directory);
   for (const int scenario : {0, 1}) {
     for (const int elements : element_count_list()) {
-      const LqrProblem& problem =
-          problem_for(scenario == 0 ? LqrScenario::Distributed : LqrScenario::Point, elements);
+      const LqrProblem& problem = problem_for(scenario, elements);
       const std::string stem = std::to_string(scenario) + "_" + std::to_string(elements) + "_";
       beamlqr::benchmarks::write_npy(directory / (stem + "A.npy"), problem.A);
       beamlqr::benchmarks::write_npy(directory / (stem + "B.npy"), problem.B);

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "beamlqr/control/care.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "run_benchmarks.hpp"
 
 namespace {
@@ -36,7 +36,7 @@ const LqrProblem& problem_for(int elements) {
     parameters.elements = elements;
     found = cache
                 .emplace(elements, beamlqr::studies::make_lqr_problem(
-                                       beamlqr::studies::LqrScenario::Distributed, parameters))
+                                       beamlqr::studies::NodalLoads{}, parameters))
                 .first;
   }
   return found->second;

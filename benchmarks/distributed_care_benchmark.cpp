@@ -25,7 +25,7 @@
 
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/distributed/care_distributed.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "npy_file.hpp"
 
 namespace {
@@ -122,8 +122,7 @@ int main(int argc, char* argv[]) {
       if (rank == 0) {
         beamlqr::fem::BeamParameters parameters;
         parameters.elements = elements;
-        problem = beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed,
-                                                     parameters);
+        problem = beamlqr::studies::make_lqr_problem(beamlqr::studies::NodalLoads{}, parameters);
         Clock::time_point start = Clock::now();
         schur = beamlqr::control::solve_care(problem.A, problem.B, problem.Q, problem.R);
         schur_seconds = seconds_since(start);

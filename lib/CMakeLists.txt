@@ -24,10 +24,11 @@ endfunction()
 
 beamlqr_add_module(core
   SOURCES src/core/error.cpp src/core/damping_model.cpp src/core/allocation_budget.cpp
+          src/core/mode_normalization.cpp
   PUBLIC_LIBS Eigen3::Eigen LAPACK::LAPACK)
 # Eigen's dense products, triangular solves and the blocked parts of its LU hand their work
-# to BLAS (OpenBLAS on Debian): 7x faster at the Hamiltonian orders of the beam than Eigen's
-# portable kernels (bench_eigen_kernels vs bench_eigen_kernels_blas). PUBLIC, so that every
+# to BLAS (OpenBLAS on Debian), the machine's optimized kernels (bench_eigen_kernels against
+# bench_eigen_kernels_blas measures the difference). PUBLIC, so that every
 # translation unit - library, tests, apps, a consumer's - instantiates Eigen the same way.
 target_compile_definitions(beamlqr_core PUBLIC EIGEN_USE_BLAS)
 
@@ -65,7 +66,10 @@ beamlqr_add_module(fem
 beamlqr_add_module(control
   SOURCES src/control/state_space.cpp src/control/real_schur.cpp src/control/lyapunov.cpp
           src/control/hamiltonian_balancing.cpp src/control/lapack_inverse.cpp
-          src/control/care.cpp src/control/closed_loop_lyapunov.cpp src/control/lqr.cpp
+          src/control/care.cpp src/control/care_equation.cpp src/control/initial_solution.cpp
+          src/control/schur_strategy.cpp src/control/sign_function_strategy.cpp
+          src/control/doubling_strategy.cpp src/control/eigenvalue_condition.cpp
+          src/control/closed_loop_lyapunov.cpp src/control/lqr.cpp
           src/control/riccati_scaling.cpp
           src/control/structural_lqr.cpp
   DEPENDS core
@@ -76,14 +80,14 @@ beamlqr_add_module(control
 # fem, control, sim and analysis).
 beamlqr_add_module(studies
   SOURCES src/studies/actuator_layout.cpp src/studies/study_cost.cpp
-          src/studies/lqr_scenario.cpp src/studies/beam_study.cpp src/studies/nodal_gains.cpp
+          src/studies/beam_study.cpp src/studies/nodal_gains.cpp
           src/studies/collocated_controller.cpp src/studies/closed_loop_study.cpp
           src/studies/gain_maps.cpp src/studies/lqr_study.cpp src/studies/locality_study.cpp
           src/studies/kernel_study.cpp src/studies/fem_validation_study.cpp
           src/studies/gauss_legendre.cpp src/studies/kernel_study_support.cpp
           src/studies/kernel_convergence_study.cpp src/studies/kernel_width_study.cpp
           src/studies/locality_law_study.cpp src/studies/decay_rate_calibration.cpp
-          src/studies/locality_law_coupled.cpp
+          src/studies/locality_law_coupled.cpp src/studies/study_estimate.cpp
   DEPENDS core analytic fem control sim analysis
   PRIVATE_LIBS Boost::headers)
 
@@ -94,8 +98,8 @@ beamlqr_add_module(sim
   PRIVATE_LIBS GSL::gsl)
 
 # The optional distributed Riccati solver (MPI + ScaLAPACK): beside the modules, outside the
-# umbrella target, depending on control and never the reverse. It reuses control's private
-# balancing and input checks (lib/src/control).
+# umbrella target, depending on control and never the reverse. It reuses control's Riccati
+# driver, balancing and input checks through their detail headers (beamlqr/control/detail/).
 if(BEAMLQR_DISTRIBUTED_ENABLED)
   add_library(beamlqr_distributed STATIC
     src/distributed/process_grid.cpp src/distributed/distributed_matrix.cpp
@@ -108,8 +112,7 @@ if(BEAMLQR_DISTRIBUTED_ENABLED)
                                                        POSITION_INDEPENDENT_CODE ON)
   target_include_directories(beamlqr_distributed
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/control)
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   # ScaLAPACK is PRIVATE, but a static library's consumers still link it: the installed
   # config recreates BeamlqrScaLAPACK::ScaLAPACK (cmake/BeamlqrScaLAPACK.cmake).
   target_link_libraries(beamlqr_distributed PUBLIC beamlqr_control MPI::MPI_CXX

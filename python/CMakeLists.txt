@@ -10,7 +10,7 @@ set(module_sources
   src/lyapunov_bindings.cpp src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp
   src/damping_bindings.cpp src/locality_law_bindings.cpp src/study_options.cpp
   src/study_setup_bindings.cpp src/lqr_study_bindings.cpp src/locality_study_bindings.cpp
-  src/convergence_bindings.cpp src/fem_validation_bindings.cpp)
+  src/convergence_bindings.cpp src/fem_validation_bindings.cpp src/name_table_bindings.cpp)
 pybind11_add_module(beamlqr_python NO_EXTRAS ${module_sources})
 # The import name is `beamlqr`; the target is not, so that it cannot clash with the library's.
 set_target_properties(beamlqr_python PROPERTIES OUTPUT_NAME beamlqr)

@@ -64,8 +64,8 @@ beamlqr_add_test_executable(control_tests
 # The CAREX v2.0 collection through solve_care; needs libslicot-dev.
 if(TARGET beamlqr_carex)
   beamlqr_add_test_executable(carex_tests
-    SOURCES control/care_carex_test.cpp
-    LIBS beamlqr::control beamlqr_carex beamlqr_quad_care_reference)
+    SOURCES control/care_carex_test.cpp control/care_backend_test.cpp
+    LIBS beamlqr::control beamlqr::studies beamlqr_carex beamlqr_quad_care_reference)
 endif()
 
 beamlqr_add_test_executable(studies_tests
@@ -74,6 +74,7 @@ beamlqr_add_test_executable(studies_tests
           studies/locality_study_test.cpp studies/locality_law_study_test.cpp
           studies/kernel_study_test.cpp
           studies/fem_validation_study_test.cpp studies/kernel_convergence_study_test.cpp
+          studies/study_estimate_test.cpp
   LIBS beamlqr::studies beamlqr::analytic Boost::headers)
 
 beamlqr_add_test_executable(sim_tests
@@ -149,13 +150,12 @@ if(BEAMLQR_DISTRIBUTED_ENABLED)
   add_executable(distributed_tests distributed/mpi_catch_main.cpp
                                    distributed/care_distributed_test.cpp
                                    distributed/sign_function_test.cpp
-                                   distributed/distributed_balancing_test.cpp)
+                                   distributed/distributed_balancing_test.cpp
+                                   distributed/care_backend_distributed_test.cpp)
   target_link_libraries(distributed_tests PRIVATE beamlqr::distributed beamlqr::studies
                         Catch2::Catch2 beamlqr_warnings)
-  # The sign iteration's and the balancing's tests reach the module's private headers, and
-  # the balancing's test control's (balance_hamiltonian, the reference).
-  target_include_directories(distributed_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/distributed
-                                                       ${PROJECT_SOURCE_DIR}/lib/src/control)
+  # The sign iteration's and the balancing's tests reach the module's private headers.
+  target_include_directories(distributed_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/distributed)
   if(TARGET beamlqr_carex)
     target_link_libraries(distributed_tests PRIVATE beamlqr_carex)
     target_compile_definitions(distributed_tests PRIVATE BEAMLQR_HAVE_CAREX)

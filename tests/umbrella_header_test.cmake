@@ -1,6 +1,7 @@
-# Fails, naming them, when a public header under HEADER_ROOT/beamlqr/ is missing from the
-# umbrella header UMBRELLA, or when the umbrella includes a header that does not exist or one
-# of the optional distributed module (which must stay out: the umbrella compiles without MPI).
+# Fails, naming them, when a public header under HEADER_ROOT/beamlqr/ (detail/ folders aside) is
+# missing from the umbrella header UMBRELLA, or when the umbrella includes a header that does not
+# exist or one of the optional distributed module (which must stay out: the umbrella compiles
+# without MPI).
 #   cmake -DHEADER_ROOT=lib/include -DUMBRELLA=lib/include/beamlqr/beamlqr.hpp -P <this file>
 # The glob is the point of the test and runs when the test runs, not at configure time, so a
 # header added after configuring is still seen; the build itself never globs.
@@ -16,6 +17,8 @@ file(GLOB_RECURSE headers RELATIVE ${HEADER_ROOT} ${HEADER_ROOT}/beamlqr/*.hpp)
 file(RELATIVE_PATH umbrella_name ${HEADER_ROOT} ${UMBRELLA})
 list(REMOVE_ITEM headers ${umbrella_name})
 list(FILTER headers EXCLUDE REGEX "^beamlqr/distributed/")
+# Detail headers (beamlqr/<module>/detail/) are the modules' shared internals, not the API.
+list(FILTER headers EXCLUDE REGEX "/detail/")
 list(SORT headers)
 
 file(STRINGS ${UMBRELLA} include_lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]beamlqr/")

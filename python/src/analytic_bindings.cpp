@@ -24,6 +24,7 @@
 #include "beamlqr/core/allocation_budget.hpp"
 #include "bindings.hpp"
 #include "option_names.hpp"
+#include "study_options.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -73,16 +74,6 @@ py::object elementwise(const Function& f, py::object x, const char* x_name, py::
   return py::vectorize(f)(xs, ys);
 }
 
-ModeNormalization mode_normalization(const std::string& name) {
-  return parse_option<ModeNormalization>(
-      name, "normalization",
-      {{"unit-l2", ModeNormalization::UnitL2}, {"paper", ModeNormalization::Paper}});
-}
-
-const char* mode_normalization_name(ModeNormalization normalization) {
-  return normalization == ModeNormalization::UnitL2 ? "unit-l2" : "paper";
-}
-
 // A 0-d or 1-D array of points as a vector.
 Eigen::VectorXd points_argument(const py::object& value, const char* name) {
   const py::array_t<double> points = real_array_argument(value, name);
@@ -97,9 +88,10 @@ constexpr const char* kModeDoc =
     R"doc(The n-th clamped-clamped mode h_n(x) = cos kx - cosh kx - sigma (sin kx - sinh kx) (paper eq. 7), k = k_n.
 
 Evaluated with decaying exponentials only, accurate to a few k eps for n = 1 and n = 10^6
-alike (the textbook form is meaningless from n ~ 12). normalization: 'unit-l2'
-(||h_n||_2 = 1) or 'paper' (||h_n||^2 = k_n^4 / (1 + k_n^4), paper Appendix A.2).
-Raises ValueError if n < 1.)doc";
+alike (the textbook form is meaningless from n ~ 12). normalization: 'mass'
+(||h_n||_2 = 1: the mass normalisation of the beam with rho A = 1 on unit length) or 'paper'
+(||h_n||^2 = k_n^4 / (1 + k_n^4), paper Appendix A.2).
+Raises ValueError if n < 1 or normalization is 'unit-max' (finite element beam only).)doc";
 
 constexpr const char* kFeedbackKernelDoc =
     R"doc(The truncated feedback kernel K(x_i, xi_j) = sum_{n <= ntr} w_n h_n(x_i) h_n(xi_j) in the unit-norm modes (paper Section 2, eqs. 26-30).
@@ -147,16 +139,16 @@ void bind_analytic(py::module_& module) {
 
   py::class_<ClampedClampedMode>(module, "ClampedClampedMode", kModeDoc)
       .def(py::init([](int n, const std::string& normalization) {
-             return ClampedClampedMode(n, mode_normalization(normalization));
+             return ClampedClampedMode(n, mode_normalization_argument(normalization));
            }),
-           "n"_a, "normalization"_a = "unit-l2")
+           "n"_a, "normalization"_a = to_string(ModeNormalization::MassNormalized))
       .def_property_readonly("index", &ClampedClampedMode::index, "n.")
       .def_property_readonly("wavenumber", &ClampedClampedMode::wavenumber, "k_n.")
       .def_property_readonly("sigma", &ClampedClampedMode::sigma, "sigma(k_n).")
       .def_property_readonly(
           "normalization",
           [](const ClampedClampedMode& mode) {
-            return std::string(mode_normalization_name(mode.normalization()));
+            return std::string(to_string(mode.normalization()));
           },
           "'unit-l2' or 'paper'.")
       .def_property_readonly("norm_squared", &ClampedClampedMode::norm_squared,
@@ -184,7 +176,7 @@ void bind_analytic(py::module_& module) {
           "x"_a)
       .def("__repr__", [](const ClampedClampedMode& mode) {
         return "<beamlqr.ClampedClampedMode n=" + std::to_string(mode.index()) + " " +
-               mode_normalization_name(mode.normalization()) + ">";
+               to_string(mode.normalization()) + ">";
       });
 
   module.def(
@@ -204,12 +196,12 @@ void bind_analytic(py::module_& module) {
       "clamped_clamped_mode_table",
       [](py::object points, int ntr, const std::string& normalization) {
         return analytic::clamped_clamped_mode_table(points_argument(points, "points"), ntr,
-                                                    mode_normalization(normalization));
+                                                    mode_normalization_argument(normalization));
       },
       "Mode table T[i, n - 1] = h_n(points[i]), n = 1..ntr (shape len(points) x ntr), with "
       "the stable modes of ClampedClampedMode.\n\nRaises ValueError if ntr < 1 or a point "
       "lies outside [0, 1].",
-      "points"_a, "ntr"_a, "normalization"_a = "unit-l2");
+      "points"_a, "ntr"_a, "normalization"_a = to_string(ModeNormalization::MassNormalized));
 
   py::class_<analytic::ModalKernelWeights>(
       module, "ModalKernelWeights",
@@ -227,17 +219,17 @@ void bind_analytic(py::module_& module) {
       "feedback_kernel_weights",
       [](const std::string& kernel, int ntr, const std::string& cost,
          const std::string& normalization, double control_weight) {
-        return analytic::feedback_kernel_weights(parse_feedback_kernel(kernel), ntr,
-                                                 parse_cost_weighting(cost),
-                                                 mode_normalization(normalization), control_weight);
+        return analytic::feedback_kernel_weights(
+            parse_feedback_kernel(kernel), ntr, parse_cost_weighting(cost),
+            mode_normalization_argument(normalization), control_weight);
       },
       "The weights w_n, n = 1..ntr, of `kernel` ('paper', 'velocity', 'position', 'green') "
-      "for modes scaled as `normalization` ('unit-l2': the weights of the unit-norm modes; "
+      "for modes scaled as `normalization` ('mass': the weights of the unit-norm modes; "
       "'paper': w_n / ||h_n||^2, so that the paper's kernel gives alpha_n of eq. 27). cost "
       "('state' or 'energy') and control_weight c matter for velocity and position only.\n\n"
       "Raises ValueError if ntr < 1 or c is not finite and positive.",
-      "kernel"_a, "ntr"_a, "cost"_a = "state", "normalization"_a = "unit-l2",
-      "control_weight"_a = 1.0);
+      "kernel"_a, "ntr"_a, "cost"_a = to_string(analytic::CostWeighting::State),
+      "normalization"_a = to_string(ModeNormalization::MassNormalized), "control_weight"_a = 1.0);
 
   module.def(
       "modal_kernel_matrix",
@@ -267,7 +259,7 @@ void bind_analytic(py::module_& module) {
                                ByteCount::dense_matrix(rows.size(), columns.size()));
         const analytic::ModalKernelWeights weights = analytic::feedback_kernel_weights(
             parse_feedback_kernel(kernel), ntr, parse_cost_weighting(cost),
-            ModeNormalization::UnitL2, control_weight);
+            ModeNormalization::MassNormalized, control_weight);
         return analytic::modal_kernel_matrix(analytic::clamped_clamped_mode_table(rows, ntr),
                                              analytic::clamped_clamped_mode_table(columns, ntr),
                                              weights.weights);

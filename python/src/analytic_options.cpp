@@ -5,17 +5,11 @@
 namespace beamlqr::python {
 
 analytic::CostWeighting parse_cost_weighting(const std::string& name) {
-  return parse_option<analytic::CostWeighting>(
-      name, "cost",
-      {{"state", analytic::CostWeighting::State}, {"energy", analytic::CostWeighting::Energy}});
+  return parse_named(name, "cost", analytic::kCostWeightings);
 }
 
 analytic::FeedbackKernel parse_feedback_kernel(const std::string& name) {
-  return parse_option<analytic::FeedbackKernel>(name, "kernel",
-                                                {{"paper", analytic::FeedbackKernel::Paper},
-                                                 {"velocity", analytic::FeedbackKernel::Velocity},
-                                                 {"position", analytic::FeedbackKernel::Position},
-                                                 {"green", analytic::FeedbackKernel::Green}});
+  return parse_named(name, "kernel", analytic::kFeedbackKernels);
 }
 
 }  // namespace beamlqr::python

@@ -16,6 +16,7 @@ void bind_lqr_study(pybind11::module_& module);       // the control study of Se
 void bind_locality_study(pybind11::module_& module);  // banded and decentralized feedback
 void bind_convergence(pybind11::module_& module);     // FEM kernels against the PDE kernels
 void bind_fem_validation(pybind11::module_& module);  // FEM frequencies and shapes
+void bind_name_tables(pybind11::module_& module);     // every option's library names
 void bind_locality_law(pybind11::module_& module);    // locality-law sweep, decay-rate calibration
 
 }  // namespace beamlqr::python

@@ -45,7 +45,8 @@ CareProblem care_problem(py::object A, py::object B, py::object Q, py::object R,
 
 CareOptions care_options(const std::string& method, bool balance, int max_iterations,
                          int max_refinement_steps, double refinement_target,
-                         bool estimate_condition) {
+                         bool estimate_condition, double max_forward_error,
+                         bool fallback_to_schur) {
   CareOptions options;
   options.method = parse_care_method(method);
   options.balance = balance;
@@ -53,6 +54,8 @@ CareOptions care_options(const std::string& method, bool balance, int max_iterat
   options.max_refinement_steps = max_refinement_steps;
   options.refinement_target = refinement_target;
   options.estimate_condition = estimate_condition;
+  options.max_forward_error = max_forward_error;
+  options.fallback_to_schur = fallback_to_schur;
   return options;
 }
 
@@ -69,8 +72,10 @@ constexpr const char* kCareOptionsDoc =
 method: 'schur' (default), 'sign-function' or 'doubling'; balance: symplectic balancing by
 powers of two; max_iterations: sign or doubling steps; max_refinement_steps: Newton-Kleinman
 steps at most; refinement_target: refine while the relative residual exceeds it;
-estimate_condition: fill condition_estimate and forward_error_estimate. The defaults are
-the C++ CareOptions'. Raises ValueError on an unknown method.)doc";
+estimate_condition: fill condition_estimate and forward_error_estimate; max_forward_error:
+success requires forward_error_estimate <= it; fallback_to_schur: hand a configuration that
+finds no stabilizing solution to balanced Schur (off: the method reported is the method
+requested). The defaults are the C++ CareOptions'. Raises ValueError on an unknown method.)doc";
 
 constexpr const char* kCareResultDoc =
     "Solution and diagnostics of solve_care (beamlqr::control::CareResult). Arrays are "
@@ -92,7 +97,10 @@ definite), N (n x m) or None; method: 'schur' (default, Laub's Schur method), 's
 two (exact); max_iterations: sign or doubling steps before info = 'no-convergence';
 max_refinement_steps: Newton-Kleinman steps at most; refinement_target: refine while the
 relative residual exceeds it (default 4 eps, the floor of the residual's evaluation);
-estimate_condition: fill condition_estimate and forward_error_estimate.
+estimate_condition: fill condition_estimate and forward_error_estimate; max_forward_error:
+'success' requires forward_error_estimate <= it (default 0.1); fallback_to_schur: when the
+requested method or balance=False finds no stabilizing solution, let balanced Schur decide
+(result.method then says 'schur' and result.fallback_reason why; default off).
 
 The result is returned whatever its info ('success', 'no-convergence', 'numerical-issue');
 check it. Same equation as scipy.linalg.solve_continuous_are(A, B, Q, R, s=N).
@@ -124,7 +132,9 @@ void bind_care(py::module_& module) {
            "max_iterations"_a = defaults.max_iterations,
            "max_refinement_steps"_a = defaults.max_refinement_steps,
            "refinement_target"_a = defaults.refinement_target,
-           py::arg("estimate_condition").noconvert() = defaults.estimate_condition)
+           py::arg("estimate_condition").noconvert() = defaults.estimate_condition,
+           "max_forward_error"_a = defaults.max_forward_error,
+           py::arg("fallback_to_schur").noconvert() = defaults.fallback_to_schur)
       .def_property(
           "method", [](const CareOptions& o) { return std::string(to_string(o.method)); },
           [](CareOptions& o, const std::string& method) { o.method = parse_care_method(method); },
@@ -133,7 +143,9 @@ void bind_care(py::module_& module) {
       .def_readwrite("max_iterations", &CareOptions::max_iterations)
       .def_readwrite("max_refinement_steps", &CareOptions::max_refinement_steps)
       .def_readwrite("refinement_target", &CareOptions::refinement_target)
-      .def_readwrite("estimate_condition", &CareOptions::estimate_condition);
+      .def_readwrite("estimate_condition", &CareOptions::estimate_condition)
+      .def_readwrite("max_forward_error", &CareOptions::max_forward_error)
+      .def_readwrite("fallback_to_schur", &CareOptions::fallback_to_schur);
 
   py::class_<CareResult>(module, "CareResult", kCareResultDoc)
       .def_readonly("P", &CareResult::P, "Stabilizing solution, exactly symmetric (n x n).")
@@ -192,17 +204,21 @@ void bind_care(py::module_& module) {
       "solve_care",
       [](py::object A, py::object B, py::object Q, py::object R, py::object N,
          const std::string& method, bool balance, int max_iterations, int max_refinement_steps,
-         double refinement_target, bool estimate_condition) {
+         double refinement_target, bool estimate_condition, double max_forward_error,
+         bool fallback_to_schur) {
         const CareProblem problem = care_problem(A, B, Q, R, N);
         return solve(problem, care_options(method, balance, max_iterations, max_refinement_steps,
-                                           refinement_target, estimate_condition));
+                                           refinement_target, estimate_condition, max_forward_error,
+                                           fallback_to_schur));
       },
       kSolveCareDoc, "A"_a, "B"_a, "Q"_a, "R"_a, "N"_a = py::none(), py::kw_only(),
       "method"_a = to_string(CareOptions{}.method), py::arg("balance").noconvert() = true,
       "max_iterations"_a = CareOptions{}.max_iterations,
       "max_refinement_steps"_a = CareOptions{}.max_refinement_steps,
       "refinement_target"_a = CareOptions{}.refinement_target,
-      py::arg("estimate_condition").noconvert() = true);
+      py::arg("estimate_condition").noconvert() = true,
+      "max_forward_error"_a = CareOptions{}.max_forward_error,
+      py::arg("fallback_to_schur").noconvert() = false);
 
   module.def(
       "lqr",

@@ -50,9 +50,10 @@ constexpr const char* kModalModelDoc =
 
 Solved as M phi = mu K phi, mu = 1/omega^2 (Cholesky factor of K, dense symmetric
 eigensolver), so that the lowest modes keep full relative accuracy. Each shape is signed so
-that its largest |w| is positive. normalization: 'mass-normalized' (Phi^T M Phi = I) or
-'unit-maximum' (max |w| over the nodes = 1).
-Raises ValueError unless modes is -1 or in 1..free DOFs; beamlqr.NumericalError if K is not
+that its largest |w| is positive. normalization: 'mass' (Phi^T M Phi = I) or 'unit-max'
+(max |w| over the nodes = 1).
+Raises ValueError unless modes is -1 or in 1..free DOFs, or for normalization 'paper' (the
+analytic modes' only); beamlqr.NumericalError if K is not
 positive definite or the eigensolver fails.)doc";
 
 }  // namespace
@@ -128,12 +129,12 @@ void bind_fem(py::module_& module) {
   module.def(
       "compute_modal_model",
       [](const BeamModel& model, int modes, const std::string& normalization) {
-        const fem::ModalOptions options{modes, parse_mode_normalization(normalization)};
+        const fem::ModalOptions options{modes, mode_normalization_argument(normalization)};
         const py::gil_scoped_release release;
         return fem::compute_modal_model(model, options);
       },
       kModalModelDoc, "model"_a, "modes"_a = -1,
-      "normalization"_a = mode_normalization_name(fem::ModeNormalization::MassNormalized));
+      "normalization"_a = to_string(fem::ModeNormalization::MassNormalized));
 
   module.def(
       "fitted_convergence_order",

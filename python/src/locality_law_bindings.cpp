@@ -37,10 +37,7 @@ using studies::LocalityThreshold;
 using studies::MatchedLaw;
 
 InitialStates parse_initial_states(const std::string& text) {
-  return parse_option<InitialStates>(
-      text, "initial_states",
-      {{analytic::to_string(InitialStates::EqualAmplitude), InitialStates::EqualAmplitude},
-       {analytic::to_string(InitialStates::EqualEnergy), InitialStates::EqualEnergy}});
+  return parse_named(text, "initial_states", analytic::kInitialStates);
 }
 
 std::vector<std::string> cost_names(const std::vector<fem::FieldCost>& costs) {

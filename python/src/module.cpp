@@ -72,4 +72,5 @@ PYBIND11_MODULE(beamlqr, module) {
   beamlqr::python::bind_convergence(module);
   beamlqr::python::bind_fem_validation(module);
   beamlqr::python::bind_locality_law(module);
+  beamlqr::python::bind_name_tables(module);
 }

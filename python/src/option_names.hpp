@@ -6,27 +6,11 @@
 
 #include <array>
 #include <cstddef>
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace beamlqr::python {
-
-/// The enumerator whose name is `text`, among `choices`.
-/// @throws pybind11::value_error naming the argument, the text and the accepted names.
-template <class Enum>
-[[nodiscard]] Enum parse_option(const std::string& text, const char* argument,
-                                std::initializer_list<std::pair<const char*, Enum>> choices) {
-  std::string accepted;
-  for (const auto& [name, value] : choices) {
-    if (text == name) return value;
-    accepted += (accepted.empty() ? "'" : ", '") + std::string(name) + "'";
-  }
-  throw pybind11::value_error(std::string(argument) + " must be one of " + accepted + ", got '" +
-                              text + "'");
-}
 
 /// The enumerator among `values` whose library name, to_string(value) (found by argument-
 /// dependent lookup), is `text`: the names come from the library, never from this module.

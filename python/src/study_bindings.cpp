@@ -8,9 +8,10 @@
 #include <string>
 
 #include "analytic_options.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "beamlqr/studies/kernel_study.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
 #include "bindings.hpp"
+#include "study_options.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -28,11 +29,13 @@ using studies::LqrProblem;
 constexpr const char* kMakeLqrProblemDoc =
     R"doc(The paper's LQR problem on the finite element beam, all modes kept, in modal coordinates x = (q, q').
 
-scenario: 'distributed' (Section 3.4.1: a force and a torque at every free node,
-Q = diag(I, 0.01 I), R = 0.01 I) or 'point' (Section 3.4.2: point forces at L/3, L/2, 2L/3,
-Q = diag(I, 0.1 I), R = 0.1 I); parameters: the beam (BeamParameters(), Table 1 with 50
-elements, by default). Stiff: the modal frequencies span 20 to 1.1e5 rad/s at 50 elements.
-Raises ValueError on invalid parameters or an unknown scenario.)doc";
+layout: an actuator layout (NodalLoads(), ControlField(), PointForces([...])) or its name:
+'nodal' (Section 3.4.1: a force and a torque at every free node, Q = diag(I, 0.01 I),
+R = 0.01 I), 'field', or 'point' (Section 3.4.2: point forces at L/3, L/2, 2L/3,
+Q = diag(I, 0.1 I), R = 0.1 I), with the paper's modal weights; parameters: the beam
+(BeamParameters(), Table 1 with 50 elements, by default). Stiff: the modal frequencies span 20
+to 1.1e5 rad/s at 50 elements. Raises ValueError on invalid parameters or an unknown layout
+name, TypeError on another object.)doc";
 
 constexpr const char* kRunKernelStudyDoc =
     R"doc(Runs the feedback kernel study of the normalised clamped-clamped beam (paper Section 2, Figure 2).
@@ -56,12 +59,12 @@ void bind_studies(py::module_& module) {
 
   module.def(
       "make_lqr_problem",
-      [](const std::string& scenario, const fem::BeamParameters& parameters) {
-        const studies::LqrScenario parsed = studies::parse_lqr_scenario(scenario);
+      [](const py::object& layout, const fem::BeamParameters& parameters) {
+        const studies::ActuatorLayout parsed = layout_argument(layout, "layout");
         const py::gil_scoped_release release;
         return studies::make_lqr_problem(parsed, parameters);
       },
-      kMakeLqrProblemDoc, "scenario"_a = "point", "parameters"_a = fem::BeamParameters{});
+      kMakeLqrProblemDoc, "layout"_a = "point", "parameters"_a = fem::BeamParameters{});
 
   const KernelStudySpec defaults;
   py::class_<KernelStudySpec>(module, "KernelStudySpec",

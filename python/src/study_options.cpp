@@ -3,9 +3,9 @@
 #include <pybind11/stl.h>
 
 #include <cstddef>
-#include <optional>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "option_names.hpp"
 
@@ -41,15 +41,11 @@ std::pair<std::string, std::string> alternatives_text() {
   return alternatives_text<Variant>(std::make_index_sequence<std::variant_size_v<Variant>>());
 }
 
-// The alternative whose default's library name is `text`, if any.
-template <class Variant, std::size_t... I>
-std::optional<Variant> alternative_named(const std::string& text, std::index_sequence<I...>) {
-  std::optional<Variant> found;
-  ((found || text != to_string(default_alternative<Variant, I>())
-        ? void()
-        : void(found = default_alternative<Variant, I>())),
-   ...);
-  return found;
+// "'a', 'b', 'c'".
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "'" : ", '") + name + "'";
+  return text;
 }
 
 // `value` as a Variant: a str through `parse` (a library parser that throws
@@ -74,18 +70,8 @@ control::CareMethod parse_care_method(const std::string& text) {
   return parse_named(text, "method", control::kCareMethods);
 }
 
-fem::ModeNormalization parse_mode_normalization(const std::string& text) {
-  return parse_option<fem::ModeNormalization>(
-      text, "normalization",
-      {{mode_normalization_name(fem::ModeNormalization::MassNormalized),
-        fem::ModeNormalization::MassNormalized},
-       {mode_normalization_name(fem::ModeNormalization::UnitMaximum),
-        fem::ModeNormalization::UnitMaximum}});
-}
-
-const char* mode_normalization_name(fem::ModeNormalization normalization) noexcept {
-  return normalization == fem::ModeNormalization::MassNormalized ? "mass-normalized"
-                                                                 : "unit-maximum";
+ModeNormalization mode_normalization_argument(const std::string& text) {
+  return parse_named(text, "normalization", kModeNormalizations);
 }
 
 studies::ActuatorLayout layout_argument(py::handle value, const char* field) {
@@ -95,26 +81,15 @@ studies::ActuatorLayout layout_argument(py::handle value, const char* field) {
 }
 
 studies::StudyCost cost_argument(py::handle value, const char* field) {
-  // The field costs share one alternative: name each kind.
-  std::string names = "'" + std::string(to_string(studies::StudyCost(studies::ModalWeightCost{})));
-  for (const fem::FieldCost kind : {fem::FieldCost::L2, fem::FieldCost::Energy})
-    names += "', '" + std::string(fem::to_string(kind));
+  // The field costs share one alternative: the library's table names each kind.
   return variant_argument<studies::StudyCost>(value, field, &studies::parse_study_cost,
-                                              names + "'");
+                                              quoted_list(studies::study_cost_names()));
 }
 
 studies::StudyController controller_argument(py::handle value, const char* field) {
   using Controller = studies::StudyController;
-  const auto parse = [](const std::string& text) {
-    const std::optional<Controller> found = alternative_named<Controller>(
-        text, std::make_index_sequence<std::variant_size_v<Controller>>());
-    if (!found) {
-      throw std::invalid_argument("unknown controller '" + text + "' (expected " +
-                                  alternatives_text<Controller>().second + ")");
-    }
-    return *found;
-  };
-  return variant_argument<Controller>(value, field, parse, alternatives_text<Controller>().second);
+  return variant_argument<Controller>(value, field, &studies::parse_study_controller,
+                                      alternatives_text<Controller>().second);
 }
 
 }  // namespace beamlqr::python

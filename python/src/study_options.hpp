@@ -10,7 +10,7 @@
 #include <string>
 
 #include "beamlqr/control/care.hpp"
-#include "beamlqr/fem/modal_model.hpp"
+#include "beamlqr/core/mode_normalization.hpp"
 #include "beamlqr/studies/actuator_layout.hpp"
 #include "beamlqr/studies/lqr_study.hpp"
 #include "beamlqr/studies/study_cost.hpp"
@@ -21,11 +21,11 @@ namespace beamlqr::python {
 /// @throws pybind11::value_error naming `method` and the accepted names.
 [[nodiscard]] control::CareMethod parse_care_method(const std::string& text);
 
-/// "mass-normalized" or "unit-maximum" (the library has no names for fem::ModeNormalization;
-/// these are the module's, shared by compute_modal_model and ModalWeightCost).
+/// The ModeNormalization named `text` by beamlqr::to_string ("mass", "unit-max", "paper"),
+/// shared by the analytic modes, compute_modal_model and ModalWeightCost (each refuses, with
+/// the library's ValueError, the one its beam has no meaning for).
 /// @throws pybind11::value_error naming `normalization` and the accepted names.
-[[nodiscard]] fem::ModeNormalization parse_mode_normalization(const std::string& text);
-[[nodiscard]] const char* mode_normalization_name(fem::ModeNormalization normalization) noexcept;
+[[nodiscard]] ModeNormalization mode_normalization_argument(const std::string& text);
 
 /// A layout object (NodalLoads, ControlField, PointForces) or a name of
 /// studies::parse_actuator_layout. @throws pybind11::value_error on an unknown name,

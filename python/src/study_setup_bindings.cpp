@@ -128,23 +128,21 @@ void bind_costs(py::module_& module) {
       module, "ModalWeightCost",
       "The paper's cost (eqs. 43, 45): Q = diag(I, w I) on the modal coordinates x = (q_m, "
       "q_m') and R = r I. velocity_weight w and input_weight r: None for the layout's (0.01; "
-      "point forces 0.1); normalization of the modes: 'mass-normalized' or 'unit-maximum'. "
+      "point forces 0.1); normalization of the modes: 'mass' or 'unit-max'. "
       "Its name is 'paper'.")
       .def(py::init([](std::optional<double> velocity_weight, std::optional<double> input_weight,
                        const std::string& normalization) {
              return ModalWeightCost{velocity_weight, input_weight,
-                                    parse_mode_normalization(normalization)};
+                                    mode_normalization_argument(normalization)};
            }),
            py::kw_only(), "velocity_weight"_a = py::none(), "input_weight"_a = py::none(),
-           "normalization"_a = mode_normalization_name(ModalWeightCost{}.normalization))
+           "normalization"_a = to_string(ModalWeightCost{}.normalization))
       .def_readonly("velocity_weight", &ModalWeightCost::velocity_weight, "w, or None.")
       .def_readonly("input_weight", &ModalWeightCost::input_weight, "r, or None.")
       .def_property_readonly(
           "normalization",
-          [](const ModalWeightCost& c) {
-            return std::string(mode_normalization_name(c.normalization));
-          },
-          "'mass-normalized' or 'unit-maximum'.")
+          [](const ModalWeightCost& c) { return std::string(to_string(c.normalization)); },
+          "'mass' or 'unit-max'.")
       .def_property_readonly(
           "name", [](const ModalWeightCost& c) { return std::string(to_string(StudyCost(c))); })
       .def("__eq__",
@@ -155,7 +153,7 @@ void bind_costs(py::module_& module) {
       .def("__repr__", [](const ModalWeightCost& c) {
         return "ModalWeightCost(velocity_weight=" + repr_of(c.velocity_weight) +
                ", input_weight=" + repr_of(c.input_weight) + ", normalization='" +
-               mode_normalization_name(c.normalization) + "')";
+               to_string(c.normalization) + "')";
       });
 
   const FieldCostSpec field_defaults;

@@ -43,7 +43,7 @@ class ModeTest(unittest.TestCase):
     def test_boundary_conditions_and_shape(self):
         mode = beamlqr.ClampedClampedMode(3)
         self.assertEqual(mode.index, 3)
-        self.assertEqual(mode.normalization, "unit-l2")
+        self.assertEqual(mode.normalization, "mass")
         self.assertEqual(mode.norm_squared, 1.0)
         x = np.linspace(0.0, 1.0, 11)
         h, h1, h2, h3 = mode.derivatives(x)
@@ -59,7 +59,7 @@ class ModeTest(unittest.TestCase):
         # Gauss-Legendre with 40 points integrates h_2^2 (entire, k_2 = 7.85) to round-off.
         nodes, weights = np.polynomial.legendre.leggauss(40)
         x = (nodes + 1) / 2
-        for normalization, expected in (("unit-l2", 1.0), ("paper", None)):
+        for normalization, expected in (("mass", 1.0), ("paper", None)):
             mode = beamlqr.ClampedClampedMode(2, normalization)
             norm = 0.5 * np.sum(weights * mode.value(x) ** 2)
             self.assertAlmostEqual(norm, expected or mode.norm_squared, delta=64 * EPS)
@@ -69,6 +69,9 @@ class ModeTest(unittest.TestCase):
             beamlqr.ClampedClampedMode(0)
         with self.assertRaisesRegex(ValueError, "normalization"):
             beamlqr.ClampedClampedMode(1, "max")
+        # One ModeNormalization for both beams: the analytic modes have no nodal maximum.
+        with self.assertRaisesRegex(ValueError, "unit-max normalization applies to the finite"):
+            beamlqr.ClampedClampedMode(1, "unit-max")
         with self.assertRaises(ValueError):
             beamlqr.ClampedClampedMode(1).value(np.array([0.5, 1.5]))
 

@@ -74,6 +74,24 @@ class SolveCareTest(unittest.TestCase):
         self.assertEqual(unrefined.refinement_steps, 0)
         unbalanced = beamlqr.solve_care(*double_integrator(), balance=False)
         self.assertEqual(unbalanced.info, "success")
+        # A forward-error bound below the estimate turns the proven solution into an issue.
+        strict = beamlqr.solve_care(*double_integrator(), max_forward_error=1e-300)
+        self.assertEqual(strict.info, "numerical-issue")
+        self.assertIn("max_forward_error", strict.info_detail)
+        options = beamlqr.CareOptions(fallback_to_schur=True, max_forward_error=0.5)
+        self.assertTrue(options.fallback_to_schur)
+        self.assertEqual(options.max_forward_error, 0.5)
+        self.assertFalse(beamlqr.CareOptions().fallback_to_schur)
+
+    def test_fallback_to_schur_is_explicit(self):
+        # An undamped oscillator that no input reaches: the doubling iteration breaks down and
+        # says it cannot tell; with the fallback, balanced Schur names the missing solution.
+        A = np.array([[0.0, 1.0], [-1.0, 0.0]])
+        B, Q, R = np.zeros((2, 1)), np.eye(2), np.eye(1)
+        with self.assertRaisesRegex(beamlqr.NumericalError, "cannot tell"):
+            beamlqr.solve_care(A, B, Q, R, method="doubling")
+        with self.assertRaisesRegex(beamlqr.NumericalError, "no stabilizing solution"):
+            beamlqr.solve_care(A, B, Q, R, method="doubling", fallback_to_schur=True)
 
     def test_cross_term_is_the_shifted_problem(self):
         # x'Qx + 2x'Nu + u'Ru equals the problem with A - B R^-1 N', Q - N R^-1 N' and the

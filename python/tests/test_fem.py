@@ -76,7 +76,7 @@ class BeamModelTest(unittest.TestCase):
                                    atol=18 * 4 * EPS)
         np.testing.assert_allclose(modal.modal_mass, 1.0, rtol=0, atol=18 * 4 * EPS)
         np.testing.assert_array_equal(modal.damping_ratios, 5e-5)
-        unit = beamlqr.compute_modal_model(model, modes=2, normalization="unit-maximum")
+        unit = beamlqr.compute_modal_model(model, modes=2, normalization="unit-max")
         self.assertEqual(np.abs(unit.shapes[::2, 0]).max(), 1.0)
         self.assertAlmostEqual(beamlqr.modal_assurance_criterion(Phi[:, 0], -2 * Phi[:, 0]), 1.0,
                                delta=4 * EPS)
@@ -84,6 +84,9 @@ class BeamModelTest(unittest.TestCase):
         self.assertEqual(bound.shape, (18,))
         with self.assertRaises(ValueError):
             beamlqr.compute_modal_model(model, modes=19)
+        # The paper's normalization is the analytic modes' (Appendix A.2), not the mesh's.
+        with self.assertRaisesRegex(ValueError, "paper normalization applies to the analytic"):
+            beamlqr.compute_modal_model(model, normalization="paper")
 
 
 if __name__ == "__main__":

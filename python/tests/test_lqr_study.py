@@ -192,7 +192,7 @@ class PointLqrTest(unittest.TestCase):
 
     @unittest.skipUnless("BEAMLQR_CLI" in os.environ, "the beamlqr command line is not built")
     def test_the_command_line_reports_the_same_numbers(self):
-        summary = run_cli("--scenario", "point")
+        summary = run_cli("--layout", "point")
         r = self.result
         self.assertEqual(summary["J"], r.J)
         self.assertEqual(summary["J_lyapunov"], r.performance.J)
@@ -256,7 +256,7 @@ class CollocatedTest(unittest.TestCase):
 
     @unittest.skipUnless("BEAMLQR_CLI" in os.environ, "the beamlqr command line is not built")
     def test_the_command_line_reports_the_same_numbers(self):
-        summary = run_cli("--scenario", "collocated")
+        summary = run_cli("--layout", "point", "--controller", "collocated")
         r = self.result
         self.assertEqual(summary["gains"], r.collocated.gains.tolist())
         self.assertEqual(summary["J"], r.J)
@@ -328,7 +328,7 @@ class FieldCostTest(unittest.TestCase):
 
     @unittest.skipUnless("BEAMLQR_CLI" in os.environ, "the beamlqr command line is not built")
     def test_the_command_line_reports_the_same_numbers(self):
-        summary = run_cli("--scenario", "distributed", "--layout", "field", "--cost", "l2")
+        summary = run_cli("--layout", "field", "--cost", "l2")
         self.assertEqual(summary["J"], self.result.J)
         self.assertEqual(summary["are"]["relative_residual"], self.result.lqr.relative_residual)
         self.assertEqual([b["J_ratio_to_lqr"] for b in summary["band_tradeoff"]],

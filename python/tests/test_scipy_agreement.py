@@ -64,7 +64,7 @@ class WellConditionedAgreementTest(unittest.TestCase):
 
 class StiffBeamTest(unittest.TestCase):
     def test_fifty_element_beam(self):
-        for scenario in ("point", "distributed"):
+        for scenario in ("point", "nodal"):
             with self.subTest(scenario=scenario):
                 problem = beamlqr.make_lqr_problem(scenario)
                 ours = beamlqr.solve_care(problem.A, problem.B, problem.Q, problem.R)

@@ -20,10 +20,10 @@ class LqrProblemTest(unittest.TestCase):
         np.testing.assert_array_equal(point.R, 0.1 * np.eye(3))
         np.testing.assert_array_equal(point.x0[:15], 1e-5)
         np.testing.assert_array_equal(point.x0[15:], 0.0)
-        small = beamlqr.make_lqr_problem("distributed", beamlqr.BeamParameters(elements=5))
+        small = beamlqr.make_lqr_problem("nodal", beamlqr.BeamParameters(elements=5))
         self.assertEqual(small.A.shape, (16, 16))
         self.assertEqual(small.B.shape, (16, 8))  # a force and a torque at each free node
-        with self.assertRaisesRegex(ValueError, "scenario|sideways"):
+        with self.assertRaisesRegex(ValueError, "^layout: unknown actuator layout 'sideways'"):
             beamlqr.make_lqr_problem("sideways")
 
 
@@ -101,9 +101,9 @@ class StudyVocabularyTest(unittest.TestCase):
         field = beamlqr.FieldCostSpec(kind="energy", displacement_weight=2.0)
         self.assertEqual((field.kind, field.displacement_weight, field.velocity_weight,
                           field.control_weight), ("energy", 2.0, 0.01, 0.01))
-        paper = beamlqr.ModalWeightCost(velocity_weight=0.1, normalization="unit-maximum")
+        paper = beamlqr.ModalWeightCost(velocity_weight=0.1, normalization="unit-max")
         self.assertEqual((paper.velocity_weight, paper.input_weight, paper.normalization),
-                         (0.1, None, "unit-maximum"))
+                         (0.1, None, "unit-max"))
         collocated = beamlqr.CollocatedController()
         self.assertEqual((collocated.min_scale, collocated.max_scale, collocated.grid_points),
                          (0.01, 100.0, 41))

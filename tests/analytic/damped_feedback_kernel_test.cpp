@@ -136,7 +136,7 @@ TEST_CASE("without damping and a = b = 1 the damped weights are the undamped one
         const ModalKernelWeights damped =
             damped_feedback_kernel_weights(kernel, cost, 1.0, 1.0, c, DampingModel::none(), ntr);
         const ModalKernelWeights reference =
-            feedback_kernel_weights(kernel, ntr, cost, ModeNormalization::UnitL2, c);
+            feedback_kernel_weights(kernel, ntr, cost, ModeNormalization::MassNormalized, c);
         REQUIRE(damped.weights.size() == ntr);
         REQUIRE(damped.regular_weights.size() == ntr);
         // Two evaluations of the same closed forms (hypot and sqrt in a different order): a

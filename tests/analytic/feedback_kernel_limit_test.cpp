@@ -54,7 +54,7 @@ TEST_CASE("the Green's coefficient and delta weight are the limits of the modal 
       for (const double c : {1e-8, 1.0, 100.0}) {
         const int n = 20000;
         const ModalKernelWeights w =
-            feedback_kernel_weights(kernel, n, cost, ModeNormalization::UnitL2, c);
+            feedback_kernel_weights(kernel, n, cost, ModeNormalization::MassNormalized, c);
         const double gamma = std::pow(clamped_clamped_root(n), 4);
         // w_n -> w_inf and gamma r_n -> c_G, each with a relative correction O(1 / (c gamma)).
         const double correction = 10.0 / (c * gamma) + 1e-12;
@@ -79,7 +79,7 @@ TEST_CASE("the kernel limit agrees with long plain truncations and is symmetric"
       // <= |c_G| 2.6 / (3 pi^4 N^3) (|h_n| <= 1.62, k_n > (n + 1/2) pi).
       const int n = 2000;
       const ModalKernelWeights w =
-          feedback_kernel_weights(kernel, n, cost, ModeNormalization::UnitL2, 1.0);
+          feedback_kernel_weights(kernel, n, cost, ModeNormalization::MassNormalized, 1.0);
       const Eigen::MatrixXd table = clamped_clamped_mode_table(points, n);
       const Eigen::MatrixXd at_x0 = clamped_clamped_mode_table(Eigen::VectorXd::Constant(1, x0), n);
       const Eigen::VectorXd plain = modal_kernel_matrix(table, at_x0, w.regular_weights);

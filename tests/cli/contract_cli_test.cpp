@@ -111,10 +111,11 @@ const std::vector<BadInput> kBadInputs = {
     {"lqr --q ''", "empty value for --q"},
     {"lqr --r=", "empty value for --r"},
     {"kernel --x0 ''", "empty value for --x0"},
-    // Options that do not apply to the chosen scenario.
-    {"lqr --scenario distributed --actuators 1.5", "--actuators"},
-    {"lqr --scenario distributed --actuators 1/2", "--actuators"},
+    // Options that do not apply to the chosen layout, controller or cost.
+    {"lqr --layout nodal --actuators 1.5", "--actuators"},
+    {"lqr --layout nodal --actuators 1/2", "--actuators"},
     {"lqr --cost l2 --q 0.1", "--q"},
+    {"lqr --controller collocated", "it needs --layout point, not --layout nodal"},
     // --normalization sets the modes of the paper's cost: given with a field cost, even as
     // its default value, it is a mistake.
     {"lqr --cost l2 --normalization mass", "--normalization does not apply to --cost l2"},
@@ -157,7 +158,7 @@ const std::vector<BadInput> kBadInputs = {
     // Every command estimates its time too and refuses a run above --max-time (one hour by
     // default) with the estimate, before computing.
     {"lqr --elements 1000 --max-memory 8 --max-time 600", "lqr: estimated to take about"},
-    {"lqr --scenario point --saturation 0.01 --elements 400", "lqr: estimated to take about"},
+    {"lqr --layout point --saturation 0.01 --elements 400", "lqr: estimated to take about"},
     {"locality --elements 400,500", "locality: estimated to take about"},
     {"kernel --ntr $(seq -s, 5 5 5000) --grid 2001 --max-time 60",
      "kernel: estimated to take about"},
@@ -460,7 +461,7 @@ TEST_CASE("a signal during a run leaves nothing behind", "[cli][contract][signal
     const std::vector<std::string> before = listing(parent / "out");
     // The saturated GSL run is slow: the signal arrives while it computes.
     const pid_t pid = start_beamlqr(
-        {"lqr", "--scenario", "point", "--saturation", "0.01", "--out", (parent / "out").string()});
+        {"lqr", "--layout", "point", "--saturation", "0.01", "--out", (parent / "out").string()});
     REQUIRE(wait_for_staging(parent));
     ::kill(pid, signal_number);
     int status = 0;
@@ -478,7 +479,7 @@ TEST_CASE("the leftovers of a SIGKILL are recognisable and cleaned by the next r
   const fs::path parent = fresh_temp_dir("contract-kill");
   fs::create_directories(parent);
   const pid_t pid = start_beamlqr(
-      {"lqr", "--scenario", "point", "--saturation", "0.01", "--out", (parent / "out").string()});
+      {"lqr", "--layout", "point", "--saturation", "0.01", "--out", (parent / "out").string()});
   REQUIRE(wait_for_staging(parent));
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);

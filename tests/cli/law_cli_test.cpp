@@ -143,11 +143,11 @@ TEST_CASE("beamlqr law --help documents the subcommand", "[cli]") {
 TEST_CASE("beamlqr lqr and locality take a damping model", "[cli]") {
   // No damping: J is that of the same LQR with zeta = 0, and the summary names the model.
   const SuccessfulRun undamped("lqr-undamped",
-                               "lqr --scenario distributed --layout field --cost l2 --elements 10 "
+                               "lqr --layout field --cost l2 --elements 10 "
                                "--damping none --quiet");
   CHECK(undamped.summary["damping"] == "none");
   const SuccessfulRun paper("lqr-modal",
-                            "lqr --scenario distributed --layout field --cost l2 --elements 10 "
+                            "lqr --layout field --cost l2 --elements 10 "
                             "--quiet");
   CHECK(paper.summary["damping"] == "modal:5e-05");
   // Damping lowers the cost of the same initial state, by ~zeta at these weights.

@@ -17,9 +17,11 @@ namespace fs = std::filesystem;
 using namespace beamlqr::test;
 
 TEST_CASE("beamlqr lqr writes J and the CARE diagnostics", "[cli]") {
-  const SuccessfulRun run("lqr", "lqr --scenario distributed --elements 10");
+  const SuccessfulRun run("lqr", "lqr --layout nodal --elements 10");
   CHECK(run.result.err.empty());
-  CHECK(run.summary["scenario"] == "distributed");
+  CHECK(run.summary["layout"] == "nodal");
+  CHECK(run.summary["controller"] == "lqr");
+  CHECK_FALSE(run.summary.contains("scenario"));
   CHECK(run.summary["states"] == 36);  // 4 N_e - 4
   CHECK(run.summary["J"].get<double>() > 0.0);
   CHECK(run.summary["closed_loop_max_real"].get<double>() < 0.0);
@@ -32,8 +34,8 @@ TEST_CASE("beamlqr lqr writes J and the CARE diagnostics", "[cli]") {
 }
 
 TEST_CASE("beamlqr lqr: both methods give the same J", "[cli]") {
-  const SuccessfulRun schur("lqr-schur", "lqr --scenario point --elements 8");
-  const SuccessfulRun sign("lqr-sign", "lqr --scenario point --elements 8 --method sign-function");
+  const SuccessfulRun schur("lqr-schur", "lqr --layout point --elements 8");
+  const SuccessfulRun sign("lqr-sign", "lqr --layout point --elements 8 --method sign-function");
   CHECK(sign.summary["are"]["method"] == "sign-function");
   // Two independent methods: J agrees within their forward-error estimates (x 10).
   const double tolerance = 10 * (schur.summary["are"]["forward_error_estimate"].get<double>() +
@@ -46,7 +48,10 @@ TEST_CASE("beamlqr lqr rejects bad input with one line and no output", "[cli]") 
   const fs::path dir = fresh_temp_dir("lqr-bad");
   const fs::path out = dir / "out";
   for (const std::string& arguments :
-       {"lqr --scenario nowhere --out '" + out.string() + "'",
+       {"lqr --layout nowhere --out '" + out.string() + "'",
+        "lqr --controller nobody --out '" + out.string() + "'",
+        // The layout and the controller replaced the retired --scenario.
+        "lqr --scenario point --out '" + out.string() + "'",
         "lqr --elements 1 --out '" + out.string() + "'",
         "lqr --method newton --out '" + out.string() + "'", std::string("lqr")}) {
     const auto result = run_beamlqr(arguments);
@@ -64,13 +69,13 @@ TEST_CASE("beamlqr lqr with extreme weights writes no unproven J", "[cli][scalin
   // cost of 1e-302; now the run fails numerically, naming the limit, and writes nothing.
   const fs::path dir = fresh_temp_dir("lqr-extreme");
   const fs::path out = dir / "out";
-  for (const std::string& options :
+  for (const char* options :
        {"--cost energy --layout field --weights 1e-300,1e-300,1e300",
         "--cost energy --layout field --weights 1e300,1e300,1e-300",
         "--cost l2 --layout field --weights 1e-200,1e-200,1e200", "--q 1e300 --r 1e-300",
-        "--q 1e-300 --r 1e300", "--scenario point --q 1e-300 --r 1e300"}) {
+        "--q 1e-300 --r 1e300", "--layout point --q 1e-300 --r 1e300"}) {
     const auto result =
-        run_beamlqr("lqr --elements 10 " + options + " --out '" + out.string() + "'");
+        run_beamlqr(std::string("lqr --elements 10 ") + options + " --out '" + out.string() + "'");
     CAPTURE(options, result.err);
     if (result.status == 0) {
       // A success must be a proven one, with a J that its Lyapunov cost confirms.
@@ -87,10 +92,10 @@ TEST_CASE("beamlqr lqr with extreme weights writes no unproven J", "[cli][scalin
   fs::remove_all(dir);
 }
 
-TEST_CASE("beamlqr lqr --scenario point: response, gain profiles, locality, band trade-off",
+TEST_CASE("beamlqr lqr --layout point: response, gain profiles, locality, band trade-off",
           "[cli][studies]") {
   const SuccessfulRun run("lqr-point-study",
-                          "lqr --scenario point --elements 8 --horizon 0.5 --samples 501");
+                          "lqr --layout point --elements 8 --horizon 0.5 --samples 501");
   // The defaults are exactly 1/3, 1/2, 2/3 of L = 1 m.
   CHECK(run.summary["actuators_x_m"][0].get<double>() == 1.0 / 3.0);
   CHECK(run.summary["actuators_x_m"][2].get<double>() == 2.0 / 3.0);
@@ -143,10 +148,12 @@ TEST_CASE("beamlqr lqr --scenario point: response, gain profiles, locality, band
   }
 }
 
-TEST_CASE("beamlqr lqr --scenario collocated: inherited gains, J ratio >= 1, best scale",
-          "[cli][studies]") {
-  const SuccessfulRun run("lqr-collocated",
-                          "lqr --scenario collocated --elements 8 --horizon 0.5 --samples 201");
+TEST_CASE(
+    "beamlqr lqr --layout point --controller collocated: inherited gains, J ratio >= 1, best scale",
+    "[cli][studies]") {
+  const SuccessfulRun run(
+      "lqr-collocated",
+      "lqr --layout point --controller collocated --elements 8 --horizon 0.5 --samples 201");
   REQUIRE(run.summary["gains"].size() == 3);
   for (const auto& gain : run.summary["gains"]) CHECK(gain.get<double>() > 0.0);
   CHECK(run.summary["closed_loop_max_real"].get<double>() < 0.0);
@@ -160,9 +167,9 @@ TEST_CASE("beamlqr lqr --scenario collocated: inherited gains, J ratio >= 1, bes
   CHECK(fs::exists(run.dir / "scale_sweep.csv"));
 }
 
-TEST_CASE("beamlqr lqr --scenario distributed writes the eight gain blocks", "[cli][studies]") {
+TEST_CASE("beamlqr lqr --layout nodal writes the eight gain blocks", "[cli][studies]") {
   const SuccessfulRun run("lqr-distributed-blocks",
-                          "lqr --scenario distributed --elements 6 --horizon 0.2 "
+                          "lqr --layout nodal --elements 6 --horizon 0.2 "
                           "--samples 101 --normalization unit-max");
   const std::string blocks = slurp(run.dir / "gain_blocks.csv");
   CHECK(blocks.rfind("actuator_node,sensor_node,f_1z,f_2z,f_1theta,f_2theta,tau_1z,tau_2z,"
@@ -175,7 +182,7 @@ TEST_CASE("beamlqr lqr --scenario distributed writes the eight gain blocks", "[c
 
 TEST_CASE("beamlqr lqr: custom actuators, weights and saturated actuators", "[cli][studies]") {
   const SuccessfulRun run("lqr-custom",
-                          "lqr --scenario point --elements 5 --actuators 0.25,3/5 --q 0.5 --r 2 "
+                          "lqr --layout point --elements 5 --actuators 0.25,3/5 --q 0.5 --r 2 "
                           "--horizon 0.02 --samples 21 --saturation 1e-3");
   CHECK(run.summary["inputs"] == 2);
   CHECK(run.summary["actuators_x_m"][1].get<double>() == 3.0 / 5.0);
@@ -233,14 +240,18 @@ TEST_CASE("beamlqr locality rejects bad input with one line and no files", "[cli
 TEST_CASE("beamlqr lqr rejects bad study input with one line and no files", "[cli][studies]") {
   const fs::path dir = fresh_temp_dir("lqr-bad-study");
   for (const std::string& arguments :
-       {std::string("lqr --scenario point --actuators 0,1/2"),
-        std::string("lqr --scenario point --actuators 1/2,1"),
-        std::string("lqr --scenario collocated --actuators 1.5"),
-        std::string("lqr --scenario point --actuators 1/0"), std::string("lqr --q 0"),
+       {std::string("lqr --layout point --actuators 0,1/2"),
+        std::string("lqr --layout point --actuators 1/2,1"),
+        std::string("lqr --layout point --controller collocated --actuators 1.5"),
+        std::string("lqr --layout point --actuators 1/0"), std::string("lqr --q 0"),
         std::string("lqr --q -1"), std::string("lqr --r 0"), std::string("lqr --r -0.1"),
-        std::string("lqr --scenario diagonal"), std::string("lqr --normalization max"),
-        std::string("lqr --horizon 0"), std::string("lqr --saturation 0"),
-        std::string("lqr --saturation -1"),
+        std::string("lqr --layout diagonal"), std::string("lqr --normalization max"),
+        std::string("lqr --normalization paper"),
+        // The collocated feedback needs point forces; the banded LQR a width the CLI lacks.
+        std::string("lqr --controller collocated"),
+        std::string("lqr --controller collocated --layout field"),
+        std::string("lqr --controller banded"), std::string("lqr --horizon 0"),
+        std::string("lqr --saturation 0"), std::string("lqr --saturation -1"),
         // The consistent field costs: bad weights, weights of the other cost, layouts they
         // do not apply to, options of other layouts.
         std::string("lqr --cost l3"), std::string("lqr --cost l2 --weights 1,0.01"),
@@ -249,19 +260,18 @@ TEST_CASE("beamlqr lqr rejects bad study input with one line and no files", "[cl
         std::string("lqr --cost l2 --weights 0,0,1"), std::string("lqr --cost l2 --q 0.1"),
         std::string("lqr --cost energy --r 0.1"), std::string("lqr --weights 1,1,1"),
         std::string("lqr --cost l2 --normalization unit-max"),
-        std::string("lqr --scenario point --cost l2"),
-        std::string("lqr --scenario point --layout field"),
-        std::string("lqr --scenario distributed --layout point"),
-        std::string("lqr --layout everywhere"), std::string("lqr --actuators 1/2"),
-        std::string("lqr --bc free-free")}) {
+        std::string("lqr --layout point --cost l2"),
+        std::string("lqr --layout field --actuators 1/2"),
+        std::string("lqr --layout nodal --actuators 1/3"), std::string("lqr --layout everywhere"),
+        std::string("lqr --actuators 1/2"), std::string("lqr --bc free-free")}) {
     beamlqr::test::check_rejected(arguments + " --elements 5", dir / "out");
   }
   fs::remove_all(dir);
 }
 
 TEST_CASE("beamlqr lqr --help documents the subcommand; --out is required", "[cli]") {
-  check_help_lists("lqr", {"--scenario", "--layout", "--cost", "--weights", "--bc", "--elements",
+  check_help_lists("lqr", {"--layout", "--controller", "--cost", "--weights", "--bc", "--elements",
                            "--method", "--q", "--r", "--actuators", "--horizon", "--samples",
                            "--normalization", "--saturation", "--out"});
-  check_missing_out_rejected("lqr --scenario point --elements 4");
+  check_missing_out_rejected("lqr --layout point --elements 4");
 }

@@ -6,7 +6,7 @@
 int main() {
   namespace st = beamlqr::studies;
   // Table 1 beam, 50 elements, all modes; forces at L/3, L/2, 2L/3; Q, R of eq. 45.
-  const st::BeamStudy study = st::make_beam_study(st::paper_study_options(st::LqrScenario::Point));
+  const st::BeamStudy study = st::make_beam_study(st::paper_study_options(st::PointForces{}));
   const st::LqrProblem& p = study.problem;
   const beamlqr::control::CareResult lqr = beamlqr::control::lqr(p.A, p.B, p.Q, p.R);
   const st::NodalGains nodal = st::nodal_gains(lqr.gain, study.modal, study.model.mass());

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <tuple>
+#include <vector>
 
 #include "beamlqr/control/care.hpp"
 #include "beamlqr/control/riccati_scaling.hpp"
@@ -201,6 +203,94 @@ TEST_CASE("CAREX 2.8 at eps = 1e-8: no success without a proved stable closed lo
   }
 }
 
+TEST_CASE("CAREX 2.5 at eps = 0: no success where the Hamiltonian has eigenvalues on the axis",
+          "[care][carex]") {
+  // The collection's X is the only solution near the computed P, and its closed loop
+  // A - B R^-1 B^T X has the poles +-i: no stabilizing solution exists. Rounding splits the
+  // Hamiltonian's double eigenvalues +-i into -d +- i and d +- i, d ~ 1e-8 (a Jordan block of
+  // order 2), so a method can return a P that stabilizes a nearby equation.
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
+  const bool estimate_condition = GENERATE(false, true);
+  const bool balance = GENERATE(false, true);
+  const bool fallback = GENERATE(false, true);
+  const CarexProblem problem = beamlqr::carex::generate({2, 5, 0.0, 0});
+  REQUIRE(problem.X);
+  // The premise: X solves the equation (to the generator test's rounding bound) and its
+  // closed loop has a pole at the axis, to the eigensolver's backward error, a few n eps
+  // ||A - G X|| for this normal 2 x 2 rotation.
+  const auto n = static_cast<double>(problem.A.rows());
+  const MatrixXd G = problem.B * problem.R.llt().solve(problem.B.transpose());
+  const MatrixXd closed_loop = problem.A - G * *problem.X;
+  REQUIRE(relative_residual(problem, *problem.X) <= 4.0 * (n + 4.0) * kEpsilon);
+  REQUIRE(std::abs(closed_loop.eigenvalues().real().maxCoeff()) <=
+          4.0 * n * kEpsilon * closed_loop.norm());
+  CareOptions options = with_method(method);
+  options.estimate_condition = estimate_condition;
+  options.balance = balance;
+  options.fallback_to_schur = fallback;
+  CAPTURE(to_string(method), estimate_condition, balance, fallback);
+  try {
+    const CareResult result = solve(problem, options);
+    CAPTURE(result.report(), result.fallback_reason);
+    CHECK(result.info != beamlqr::ComputationInfo::Success);
+    CHECK_FALSE(result.info_detail.empty());
+  } catch (const NumericalError& error) {
+    // The Schur method's refusal names the test: the eigenvalue whose side of the axis is not
+    // resolved. Without the fallback, the other methods' own breakdowns are the answer.
+    const bool schur_decides = method == CareMethod::Schur || fallback;
+    CAPTURE(error.what());
+    if (schur_decides)
+      CHECK_THAT(error.what(), Catch::Matchers::Contains("no stabilizing solution") &&
+                                   Catch::Matchers::Contains("rounding error bound"));
+    else
+      CHECK_THAT(error.what(), Catch::Matchers::Contains("no stabilizing solution") ||
+                                   Catch::Matchers::Contains("broke down"));
+  }
+}
+
+TEST_CASE("CAREX 2.4 at eps = 1e-10: every method returns a backward-stable P or says why not",
+          "[care][carex]") {
+  // Condition ~ 3e10, so cond * eps ~ 3e-6 and the forward-error estimate (~ 3e-5) admit a
+  // P that is 8e-7 off: what tells such a P from a solution is its backward error. A
+  // backward-stable solver leaves a relative residual at round-off (residual_tolerance), and
+  // its forward error is then within the estimate. The sign function's P0 is 8e-7 off; one
+  // Newton step from it leaves a residual of 1e-12, a thousand times its rounding error, and
+  // the frozen Newton operator diverges there (the next step raises the residual 3e7-fold):
+  // no round-off floor, a NumericalIssue that says so, or with the fallback the default's P.
+  const CareMethod method =
+      GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
+  const bool fallback = GENERATE(false, true);
+  const CarexProblem problem = beamlqr::carex::generate({2, 4, 1e-10, 0});
+  REQUIRE(problem.X);
+  CareOptions options = with_method(method);
+  options.fallback_to_schur = fallback;
+  CAPTURE(to_string(method), fallback);
+  CareResult result;
+  try {
+    result = solve(problem, options);
+  } catch (const NumericalError& error) {
+    // Doubling breaks down here; only without the fallback is that the answer.
+    CHECK_FALSE(fallback);
+    CHECK(method == CareMethod::Doubling);
+    CHECK_THAT(error.what(), Catch::Matchers::Contains("broke down"));
+    return;
+  }
+  CAPTURE(result.report(), result.info_detail, result.fallback_reason);
+  if (method == CareMethod::SignFunction && !fallback) {
+    CHECK(result.info == beamlqr::ComputationInfo::NumericalIssue);
+    CHECK_THAT(result.info_detail, Catch::Matchers::Contains("not refined to round-off"));
+    return;
+  }
+  REQUIRE(result.info == beamlqr::ComputationInfo::Success);
+  CHECK(result.stability_margin > 0.0);
+  // No forward-error escape here: the residual itself at round-off.
+  CHECK(result.relative_residual <= residual_tolerance(problem));
+  CHECK(forward_error(result, problem) <= result.forward_error_estimate);
+  if (method == CareMethod::SignFunction)
+    CHECK_THAT(result.fallback_reason, Catch::Matchers::Contains("not refined to round-off"));
+}
+
 TEST_CASE("CAREX 2.4: the forward error after refinement stays within the estimate",
           "[care][carex]") {
   // Refinement in working precision can move an accurate P0 anywhere within the noise
@@ -209,20 +299,27 @@ TEST_CASE("CAREX 2.4: the forward error after refinement stays within the estima
       GENERATE(CareMethod::Schur, CareMethod::SignFunction, CareMethod::Doubling);
   const double eps = GENERATE(1e-4, 1e-7, 1e-10);
   const CarexProblem problem = beamlqr::carex::generate({2, 4, eps, 0});
-  const CareResult refined = solve(problem, with_method(method));
+  CareResult refined;
+  try {
+    refined = solve(problem, with_method(method));
+  } catch (const NumericalError& error) {
+    // Doubling at eps = 1e-10 breaks down (no P, and a message that says so).
+    CHECK(method == CareMethod::Doubling);
+    CHECK_THAT(error.what(), Catch::Matchers::Contains("broke down"));
+    return;
+  }
   CAPTURE(to_string(method), eps, refined.report());
   CHECK(forward_error(refined, problem) <= refined.forward_error_estimate);
 }
 
-TEST_CASE("CAREX: doubling and balance = false are as robust as the default", "[care][carex]") {
-  // The cases where the doubling iteration or the unbalanced Hamiltonian broke down with a
-  // false "no stabilizing solution": each now returns the default's verdict, through the
-  // balanced Schur method when the requested configuration fails (fallback_reason).
-  struct Configuration {
-    CareMethod method;
-    bool balance;
-  };
-  const auto [configuration, example] = GENERATE(table<Configuration, CarexCase>({
+// The cases where the doubling iteration or the unbalanced Hamiltonian breaks down.
+struct FallbackConfiguration {
+  CareMethod method;
+  bool balance;
+};
+using FallbackCase = std::tuple<FallbackConfiguration, CarexCase>;
+std::vector<FallbackCase> breakdown_cases() {
+  return {
       {{CareMethod::Doubling, true}, {2, 1, 1e-10, 0}},
       {{CareMethod::Doubling, true}, {2, 1, 1e-14, 0}},
       {{CareMethod::Doubling, true}, {2, 4, 1e-10, 0}},
@@ -236,24 +333,64 @@ TEST_CASE("CAREX: doubling and balance = false are as robust as the default", "[
       {{CareMethod::Schur, false}, {2, 7, 1e-10, 0}},
       {{CareMethod::Schur, false}, {4, 4, kNaN, 10}},
       {{CareMethod::Schur, false}, {4, 4, kNaN, 50}},
-  }));
-  const CarexProblem problem = beamlqr::carex::generate(example);
-  CareOptions options = with_method(configuration.method);
-  options.balance = configuration.balance;
-  CAPTURE(beamlqr::carex::to_string(example), to_string(configuration.method),
-          configuration.balance);
-  const CareResult reference = solve(problem);
-  CareResult result;
-  REQUIRE_NOTHROW(result = solve(problem, options));
-  CAPTURE(result.report(), result.fallback_reason);
-  CHECK(result.info == reference.info);
-  if (!result.fallback_reason.empty()) {
-    CHECK(result.method == CareMethod::Schur);
-    CHECK_THAT(result.fallback_reason, Catch::Matchers::Contains("no stabilizing solution") ||
-                                           Catch::Matchers::Contains("not provably stable") ||
-                                           Catch::Matchers::Contains("rounding error"));
+  };
+}
+
+TEST_CASE("CAREX: without the fallback, the method reported is the method requested",
+          "[care][carex]") {
+  // Off by default: a configuration that breaks down says so (a NumericalError naming its own
+  // test, or a NumericalIssue), and never hands P to another method silently.
+  for (const auto& [configuration, example] : breakdown_cases()) {
+    const CarexProblem problem = beamlqr::carex::generate(example);
+    CareOptions options = with_method(configuration.method);
+    options.balance = configuration.balance;
+    CAPTURE(beamlqr::carex::to_string(example), to_string(configuration.method),
+            configuration.balance);
+    try {
+      const CareResult result = solve(problem, options);
+      CAPTURE(result.report(), result.info_detail);
+      CHECK(result.method == configuration.method);
+      CHECK(result.fallback_reason.empty());
+      if (result.info == beamlqr::ComputationInfo::Success) CHECK(result.stability_margin > 0.0);
+      if (result.info == beamlqr::ComputationInfo::NumericalIssue)
+        CHECK_FALSE(result.info_detail.empty());
+    } catch (const NumericalError& error) {
+      CAPTURE(error.what());
+      CHECK_THAT(error.what(), Catch::Matchers::Contains("broke down") ||
+                                   Catch::Matchers::Contains("no stabilizing solution"));
+    }
   }
-  if (result.info == beamlqr::ComputationInfo::Success) CHECK(result.stability_margin > 0.0);
+}
+
+TEST_CASE(
+    "CAREX: with fallback_to_schur, doubling and balance = false are as robust as the "
+    "default",
+    "[care][carex]") {
+  // Each returns the default's verdict, through the balanced Schur method when the requested
+  // configuration fails (fallback_reason, method = Schur).
+  for (const auto& [configuration, example] : breakdown_cases()) {
+    const CarexProblem problem = beamlqr::carex::generate(example);
+    CareOptions options = with_method(configuration.method);
+    options.balance = configuration.balance;
+    options.fallback_to_schur = true;
+    CAPTURE(beamlqr::carex::to_string(example), to_string(configuration.method),
+            configuration.balance);
+    const CareResult reference = solve(problem);
+    CareResult result;
+    REQUIRE_NOTHROW(result = solve(problem, options));
+    CAPTURE(result.report(), result.fallback_reason);
+    CHECK(result.info == reference.info);
+    if (!result.fallback_reason.empty()) {
+      CHECK(result.method == CareMethod::Schur);
+      CHECK_THAT(result.fallback_reason, Catch::Matchers::Contains("no stabilizing solution") ||
+                                             Catch::Matchers::Contains("broke down") ||
+                                             Catch::Matchers::Contains("not provably stable") ||
+                                             Catch::Matchers::Contains("rounding error"));
+    } else {
+      CHECK(result.method == configuration.method);
+    }
+    if (result.info == beamlqr::ComputationInfo::Success) CHECK(result.stability_margin > 0.0);
+  }
 }
 
 TEST_CASE("CAREX collection: every fast case, method and option", "[care][carex]") {
@@ -289,6 +426,8 @@ TEST_CASE("CAREX collection: every fast case, method and option", "[care][carex]
       CareOptions options = with_method(configuration.method);
       options.balance = configuration.balance;
       options.estimate_condition = configuration.estimate_condition;
+      // The verdicts of the equation, not of a method's breakdown (tested above).
+      options.fallback_to_schur = true;
       CAPTURE(name, configuration.name);
       CareResult result;
       try {
@@ -328,8 +467,9 @@ TEST_CASE("CAREX collection: every fast case, method and option", "[care][carex]
       }
     }
   }
-  // Of the fast cases, only 2.8 at 1e-8 and 4.1 (two sizes) are not solved by the default.
-  CHECK(solved == cases - 3);
+  // Of the fast cases, only 2.5 at 0 (no stabilizing solution), 2.8 at 1e-8 and 4.1 (two
+  // sizes) are not solved by the default.
+  CHECK(solved == cases - 4);
 }
 
 TEST_CASE("CAREX cases with exact solutions: every scaling by 2^64k gives the scaled solution",

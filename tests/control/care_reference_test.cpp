@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "beamlqr/control/care.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "quad_care_reference.hpp"
 
 namespace {
@@ -21,8 +21,9 @@ constexpr double kForwardErrorTarget = 1e-12;
 
 TEST_CASE("solve_care against a quad-precision reference on the 10-element beam",
           "[care][reference]") {
-  const beamlqr::studies::LqrScenario scenario =
-      GENERATE(beamlqr::studies::LqrScenario::Distributed, beamlqr::studies::LqrScenario::Point);
+  const beamlqr::studies::ActuatorLayout scenario =
+      GENERATE(beamlqr::studies::ActuatorLayout{beamlqr::studies::NodalLoads{}},
+               beamlqr::studies::ActuatorLayout{beamlqr::studies::PointForces{}});
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = 10;
   const beamlqr::studies::LqrProblem problem =

@@ -12,7 +12,7 @@
 #include "beamlqr/control/lyapunov.hpp"
 #include "beamlqr/control/riccati_scaling.hpp"
 #include "beamlqr/core/error.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "riccati_scaling_cases.hpp"
 
 namespace {
@@ -38,7 +38,7 @@ std::vector<Problem> problems() {
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = 10;
   const beamlqr::studies::LqrProblem beam =
-      beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed, parameters);
+      beamlqr::studies::make_lqr_problem(beamlqr::studies::NodalLoads{}, parameters);
   list.push_back({"beam, 10 elements", beam.A, beam.B, beam.Q, beam.R});
   return list;
 }

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "beamlqr/control/care_doubling.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 
 namespace {
 
@@ -34,7 +34,8 @@ CareOptions with_method(CareMethod method) {
 }
 
 // The Sec. 3.4 problem of the finite element beam (Table 1 parameters) at a given size.
-beamlqr::studies::LqrProblem beam_problem(beamlqr::studies::LqrScenario scenario, int elements) {
+beamlqr::studies::LqrProblem beam_problem(const beamlqr::studies::ActuatorLayout& scenario,
+                                          int elements) {
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = elements;
   return beamlqr::studies::make_lqr_problem(scenario, parameters);
@@ -165,8 +166,9 @@ TEST_CASE("decoupled modal 2x2 problem matches the kernel closed form", "[care]"
 }
 
 TEST_CASE("CARE on the beam: invariants and agreement of the methods", "[care][beam]") {
-  const beamlqr::studies::LqrScenario scenario =
-      GENERATE(beamlqr::studies::LqrScenario::Distributed, beamlqr::studies::LqrScenario::Point);
+  const beamlqr::studies::ActuatorLayout scenario =
+      GENERATE(beamlqr::studies::ActuatorLayout{beamlqr::studies::NodalLoads{}},
+               beamlqr::studies::ActuatorLayout{beamlqr::studies::PointForces{}});
   const int elements = GENERATE(3, 5, 10);
   const beamlqr::studies::LqrProblem problem = beam_problem(scenario, elements);
   const Eigen::Index n = problem.A.rows();
@@ -259,8 +261,7 @@ TEST_CASE("CARE with a cross term equals the completed-square problem", "[care]"
 TEST_CASE("an iteration limit is a status, not an exception", "[care]") {
   const CareMethod method = GENERATE(CareMethod::SignFunction, CareMethod::Doubling);
   CAPTURE(to_string(method));
-  const beamlqr::studies::LqrProblem problem =
-      beam_problem(beamlqr::studies::LqrScenario::Point, 5);
+  const beamlqr::studies::LqrProblem problem = beam_problem(beamlqr::studies::PointForces{}, 5);
   CareOptions options;
   options.method = method;
   const CareResult converged = solve_care(problem.A, problem.B, problem.Q, problem.R, options);
@@ -414,9 +415,17 @@ TEST_CASE("solve_care reports a missing stabilizing solution", "[care][errors]")
   {
     MatrixXd A(2, 2);
     A << 0, 1, -1, 0;
+    // Doubling's breakdown says only that it cannot tell; the fallback hands the verdict to
+    // balanced Schur.
     CHECK_THROWS_WITH(solve_care(A, MatrixXd::Zero(2, 1), MatrixXd::Identity(2, 2), scalar(1.0),
                                  with_method(method)),
-                      Contains("no stabilizing solution"));
+                      Contains(method == CareMethod::Doubling ? "cannot tell whether a stabilizing"
+                                                              : "no stabilizing solution"));
+    CareOptions fallback = with_method(method);
+    fallback.fallback_to_schur = true;
+    CHECK_THROWS_WITH(
+        solve_care(A, MatrixXd::Zero(2, 1), MatrixXd::Identity(2, 2), scalar(1.0), fallback),
+        Contains("no stabilizing solution"));
   }
   // Undamped oscillator with Q = 0: P = 0 solves the equation but does not stabilize.
   {
@@ -454,8 +463,11 @@ TEST_CASE("solve_care reports a solution that overflows the caller's coordinates
     CHECK(result.P.allFinite());
     CHECK(result.gain.allFinite());
   } catch (const NumericalError& error) {
+    // The overflow, the precision limit, or (without options.fallback_to_schur) a breakdown
+    // of the doubling iteration that says it gives no verdict.
     CHECK_THAT(error.what(), Catch::Matchers::Contains("overflow") ||
-                                 Catch::Matchers::Contains("too far apart in scale"));
+                                 Catch::Matchers::Contains("too far apart") ||
+                                 Catch::Matchers::Contains("broke down"));
   }
 }
 
@@ -508,7 +520,10 @@ TEST_CASE(
           // A success is right to within its own forward error estimate.
           CHECK(error <= std::max(kClosedFormTolerance, 10 * result.forward_error_estimate));
         } catch (const NumericalError& error) {
-          CHECK_THAT(error.what(), Catch::Contains("too far apart in scale"));
+          // The precision limit (named by the Schur method's count or by the closed loop's
+          // poles), or a doubling breakdown that says it gives no verdict.
+          CHECK_THAT(error.what(), Catch::Contains("too far apart") ||
+                                       Catch::Contains("doubling iteration broke down"));
         }
       }
     }

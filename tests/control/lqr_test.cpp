@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 
 namespace {
 
@@ -43,8 +43,9 @@ TEST_CASE("a destabilizing gain has infinite cost", "[lqr]") {
 }
 
 TEST_CASE("LQR on the beam: J = x0^T P x0 equals the Lyapunov cost of its gain", "[lqr][beam]") {
-  const beamlqr::studies::LqrScenario scenario =
-      GENERATE(beamlqr::studies::LqrScenario::Distributed, beamlqr::studies::LqrScenario::Point);
+  const beamlqr::studies::ActuatorLayout scenario =
+      GENERATE(beamlqr::studies::ActuatorLayout{beamlqr::studies::NodalLoads{}},
+               beamlqr::studies::ActuatorLayout{beamlqr::studies::PointForces{}});
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = 6;
   const beamlqr::studies::LqrProblem problem =

@@ -20,7 +20,7 @@
 #include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/distributed/distributed_matrix.hpp"
 #include "beamlqr/distributed/process_grid.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/beam_study.hpp"
 #include "dense_operations.hpp"  // private (lib/src/distributed): workspace_size
 #ifdef BEAMLQR_HAVE_CAREX
 #include "carex.hpp"
@@ -83,7 +83,7 @@ double forward_tolerance(const beamlqr::control::CareResult& reference, double r
 beamlqr::studies::LqrProblem beam_problem(int elements) {
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = elements;
-  return beamlqr::studies::make_lqr_problem(beamlqr::studies::LqrScenario::Distributed, parameters);
+  return beamlqr::studies::make_lqr_problem(beamlqr::studies::NodalLoads{}, parameters);
 }
 
 beamlqr::control::CareResult reference_solution(const MatrixXd& A, const MatrixXd& B,
@@ -200,9 +200,13 @@ TEST_CASE("solve_care_distributed: the condition estimate is solve_care's", "[di
       INFO(elements << " elements, grid " << rows << " x " << cols);
       const ProcessGrid grid(MPI_COMM_WORLD, rows, cols, 16);
       DistributedCareOptions options;
+      options.estimate_condition = false;
       const DistributedCareResult plain =
           solve_care_distributed(grid, problem.A, problem.B, problem.Q, problem.R, options);
       CHECK(std::isnan(plain.condition_estimate));
+      CHECK(plain.estimate_status == beamlqr::control::CareEstimateStatus::NotRequested);
+      // The stability proof needs no estimate: the margin is there either way.
+      CHECK(plain.stability_margin > 0.0);
       options.estimate_condition = true;
       const DistributedCareResult result =
           solve_care_distributed(grid, problem.A, problem.B, problem.Q, problem.R, options);

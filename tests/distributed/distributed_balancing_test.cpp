@@ -12,11 +12,11 @@
 #include <utility>
 #include <vector>
 
+#include "beamlqr/control/detail/hamiltonian_balancing.hpp"
 #include "beamlqr/distributed/care_distributed.hpp"
 #include "beamlqr/distributed/distributed_matrix.hpp"
 #include "beamlqr/distributed/process_grid.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
-#include "hamiltonian_balancing.hpp"  // lib/src/control
+#include "beamlqr/studies/beam_study.hpp"
 #ifdef BEAMLQR_HAVE_CAREX
 #include "carex.hpp"
 #endif
@@ -65,12 +65,13 @@ Equation make_equation(std::string name, const MatrixXd& A, const MatrixXd& B, c
   return eq;
 }
 
-Equation beam_equation(beamlqr::studies::LqrScenario scenario, int elements) {
+Equation beam_equation(const beamlqr::studies::ActuatorLayout& scenario, int elements) {
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = elements;
   const beamlqr::studies::LqrProblem p = beamlqr::studies::make_lqr_problem(scenario, parameters);
   return make_equation(
-      std::string(scenario == beamlqr::studies::LqrScenario::Point ? "point" : "distributed") +
+      std::string(std::holds_alternative<beamlqr::studies::PointForces>(scenario) ? "point"
+                                                                                  : "distributed") +
           " beam, " + std::to_string(elements) + " elements",
       p.A, p.B, p.Q, p.R);
 }
@@ -97,10 +98,10 @@ double entry_span(const Equation& eq) {
 }
 
 std::vector<Equation> equations() {
-  using beamlqr::studies::LqrScenario;
-  std::vector<Equation> result = {beam_equation(LqrScenario::Distributed, 10),
-                                  beam_equation(LqrScenario::Distributed, 50),
-                                  beam_equation(LqrScenario::Point, 50)};
+  using beamlqr::studies::NodalLoads;
+  using beamlqr::studies::PointForces;
+  std::vector<Equation> result = {beam_equation(NodalLoads{}, 10), beam_equation(NodalLoads{}, 50),
+                                  beam_equation(PointForces{}, 50)};
 #ifdef BEAMLQR_HAVE_CAREX
   const double kNaN = std::numeric_limits<double>::quiet_NaN();
   // 1.6, 2.6, 2.9, 4.2 and 4.4: entries of A and Q spanning 10^9 to 10^56.
@@ -143,7 +144,7 @@ TEST_CASE("distributed balancing: the scaling of control::detail::balance_hamilt
 TEST_CASE("distributed balancing: solve_care_distributed on distributed input as dense input",
           "[distributed][balancing]") {
   std::vector<Equation> cases;
-  cases.push_back(beam_equation(beamlqr::studies::LqrScenario::Distributed, 50));
+  cases.push_back(beam_equation(beamlqr::studies::NodalLoads{}, 50));
 #ifdef BEAMLQR_HAVE_CAREX
   const double kNaN = std::numeric_limits<double>::quiet_NaN();
   // 4.4: entries of A and Q spanning 10^32. 2.2 at eps = 1e-4 (spanning 10^5): the block

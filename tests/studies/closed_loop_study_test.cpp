@@ -20,9 +20,11 @@
 namespace {
 
 using beamlqr::fem::ModeNormalization;
+using beamlqr::studies::ActuatorLayout;
 using beamlqr::studies::BeamStudy;
 using beamlqr::studies::BeamStudyOptions;
-using beamlqr::studies::LqrScenario;
+using beamlqr::studies::NodalLoads;
+using beamlqr::studies::PointForces;
 using beamlqr::test::cost_tolerance;
 using beamlqr::test::lqr_of;
 using beamlqr::test::small_study;
@@ -34,13 +36,13 @@ constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 }  // namespace
 
 TEST_CASE("make_beam_study: the paper's defaults and its error paths", "[studies][setup]") {
-  const BeamStudy point = small_study(LqrScenario::Point, 6);
+  const BeamStudy point = small_study(PointForces{}, 6);
   CHECK(point.problem.B.cols() == 3);
   CHECK(point.problem.R(0, 0) == 0.1);
   CHECK(point.problem.Q(point.problem.Q.rows() - 1, point.problem.Q.rows() - 1) == 0.1);
   REQUIRE(point.actuator_positions_m.size() == 3);
   CHECK(point.actuator_positions_m[1] == 0.5);
-  const BeamStudy distributed = small_study(LqrScenario::Distributed, 6);
+  const BeamStudy distributed = small_study(NodalLoads{}, 6);
   CHECK(distributed.problem.B.cols() == distributed.model.free_dofs());
   CHECK(distributed.problem.R(0, 0) == 0.01);
   CHECK(distributed.actuator_positions_m.empty());
@@ -48,11 +50,11 @@ TEST_CASE("make_beam_study: the paper's defaults and its error paths", "[studies
   beamlqr::fem::BeamParameters parameters;
   parameters.elements = 6;
   const beamlqr::studies::LqrProblem shared =
-      beamlqr::studies::make_lqr_problem(LqrScenario::Point, parameters);
+      beamlqr::studies::make_lqr_problem(PointForces{}, parameters);
   CHECK(shared.A == point.problem.A);
   CHECK(shared.B == point.problem.B);
   CHECK(shared.x0 == point.problem.x0);
-  BeamStudyOptions options = beamlqr::studies::paper_study_options(LqrScenario::Point);
+  BeamStudyOptions options = beamlqr::studies::paper_study_options(PointForces{});
   options.parameters.elements = 6;
   for (const double bad : {0.0, 1.0, -0.2, 1.5, std::nan("")}) {
     options.layout = beamlqr::studies::PointForces{{0.5, bad}};
@@ -78,7 +80,8 @@ TEST_CASE("make_beam_study: the paper's defaults and its error paths", "[studies
 }
 
 TEST_CASE("LQR performance: J by Lyapunov equals x0^T P x0", "[studies][performance]") {
-  const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
+  const ActuatorLayout scenario =
+      GENERATE(ActuatorLayout{NodalLoads{}}, ActuatorLayout{PointForces{}});
   const BeamStudy study = small_study(scenario, 6);
   const auto& problem = study.problem;
   const beamlqr::control::CareResult lqr = lqr_of(study);
@@ -95,7 +98,7 @@ TEST_CASE("LQR performance: J by Lyapunov equals x0^T P x0", "[studies][performa
 }
 
 TEST_CASE("open loop: slowest mode has the modal damping of the beam", "[studies][performance]") {
-  const BeamStudy study = small_study(LqrScenario::Point, 6);
+  const BeamStudy study = small_study(PointForces{}, 6);
   const MatrixXd zero = MatrixXd::Zero(study.problem.B.cols(), study.problem.A.rows());
   const beamlqr::studies::ControllerPerformance open =
       beamlqr::studies::controller_performance(study.problem, zero);
@@ -112,7 +115,7 @@ TEST_CASE("response energy equals 1/2 (q'^T M q' + q^T K q) in nodal coordinates
           "[studies][response]") {
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
-  const BeamStudy study = small_study(LqrScenario::Point, 6, normalization);
+  const BeamStudy study = small_study(PointForces{}, 6, normalization);
   const beamlqr::control::CareResult lqr = lqr_of(study);
   beamlqr::studies::ResponseOptions options;
   options.horizon_s = 0.05;
@@ -149,7 +152,8 @@ TEST_CASE("response energy equals 1/2 (q'^T M q' + q^T K q) in nodal coordinates
 
 TEST_CASE("GSL rk8pd agrees with the exact propagation on a 5-element beam",
           "[studies][response]") {
-  const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
+  const ActuatorLayout scenario =
+      GENERATE(ActuatorLayout{NodalLoads{}}, ActuatorLayout{PointForces{}});
   const BeamStudy study = small_study(scenario, 5);
   const beamlqr::control::CareResult lqr = lqr_of(study);
   beamlqr::studies::ResponseOptions options;
@@ -172,7 +176,7 @@ TEST_CASE("GSL rk8pd agrees with the exact propagation on a 5-element beam",
 
 TEST_CASE("saturated actuators: inputs clamped, linear when the limit is not reached",
           "[studies][response]") {
-  const BeamStudy study = small_study(LqrScenario::Point, 5);
+  const BeamStudy study = small_study(PointForces{}, 5);
   const beamlqr::control::CareResult lqr = lqr_of(study);
   beamlqr::studies::ResponseOptions options;
   options.horizon_s = 0.02;
@@ -200,7 +204,7 @@ TEST_CASE("saturated actuators: inputs clamped, linear when the limit is not rea
 TEST_CASE("band trade-off: full width recovers J_LQR, k = 0 is reported", "[studies][band]") {
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
-  const BeamStudy study = small_study(LqrScenario::Distributed, 6, normalization);
+  const BeamStudy study = small_study(NodalLoads{}, 6, normalization);
   const auto& problem = study.problem;
   const beamlqr::control::CareResult lqr = lqr_of(study);
   const double J_lqr = problem.x0.dot(lqr.P * problem.x0);
@@ -280,7 +284,7 @@ TEST_CASE("banded loops: the same poles from the nodal second-order model", "[st
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
   CAPTURE(elements, normalization == ModeNormalization::MassNormalized);
-  const BeamStudy study = small_study(LqrScenario::Distributed, elements, normalization);
+  const BeamStudy study = small_study(NodalLoads{}, elements, normalization);
   const beamlqr::control::CareResult lqr = lqr_of(study);
   const std::vector<int> half_widths = {0, 1, 2, 16, 32};
   const std::vector<beamlqr::studies::BandedGainResult> results = beamlqr::studies::band_tradeoff(
@@ -344,7 +348,7 @@ TEST_CASE("banded loops: the same poles from the nodal second-order model", "[st
 
 TEST_CASE("simulate_linear_responses: one factorization, the responses of each grid",
           "[studies][response]") {
-  const BeamStudy study = small_study(LqrScenario::Point, 6);
+  const BeamStudy study = small_study(PointForces{}, 6);
   const MatrixXd gain = lqr_of(study).gain;
   beamlqr::studies::ResponseOptions horizon, window;
   horizon.horizon_s = 0.5;

@@ -16,15 +16,17 @@
 
 namespace {
 
+using beamlqr::studies::ActuatorLayout;
 using beamlqr::studies::BeamStudy;
-using beamlqr::studies::LqrScenario;
+using beamlqr::studies::NodalLoads;
+using beamlqr::studies::PointForces;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 // Six elements, point actuators at the given fractions of the length.
 BeamStudy point_study(std::vector<double> fractions) {
   return beamlqr::test::small_study(
-      LqrScenario::Point, 6, beamlqr::fem::ModeNormalization::MassNormalized, std::move(fractions));
+      PointForces{}, 6, beamlqr::fem::ModeNormalization::MassNormalized, std::move(fractions));
 }
 
 }  // namespace

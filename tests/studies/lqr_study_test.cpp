@@ -17,11 +17,13 @@
 
 namespace {
 
+using beamlqr::studies::ActuatorLayout;
 using beamlqr::studies::BeamStudyOptions;
 using beamlqr::studies::FieldCostSpec;
-using beamlqr::studies::LqrScenario;
 using beamlqr::studies::LqrStudyResult;
 using beamlqr::studies::LqrStudySpec;
+using beamlqr::studies::NodalLoads;
+using beamlqr::studies::PointForces;
 using Eigen::MatrixXd;
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
@@ -52,7 +54,8 @@ BeamStudyOptions field_setup(beamlqr::studies::ActuatorLayout layout,
 
 TEST_CASE("run_lqr_study: the LQR, its cost and its bands are those of the parts",
           "[studies][lqr_study]") {
-  const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
+  const ActuatorLayout scenario =
+      GENERATE(ActuatorLayout{NodalLoads{}}, ActuatorLayout{PointForces{}});
   const LqrStudyResult result =
       beamlqr::studies::run_lqr_study(small_spec(beamlqr::studies::paper_study_options(scenario)));
   const beamlqr::control::CareResult parts =
@@ -72,12 +75,12 @@ TEST_CASE("run_lqr_study: the LQR, its cost and its bands are those of the parts
   CHECK(std::abs(result.bands.back().cost_ratio - 1.0) <= tolerance);
   CHECK(std::abs(result.bands.back().displacement_banded_cost_ratio - 1.0) <= tolerance);
   CHECK(std::abs(result.bands.back().velocity_banded_cost_ratio - 1.0) <= tolerance);
-  CHECK(result.gain_maps.blocks.has_value() == (scenario == LqrScenario::Distributed));
-  CHECK(result.gain_maps.profiles.has_value() == (scenario == LqrScenario::Point));
+  CHECK(result.gain_maps.blocks.has_value() == std::holds_alternative<NodalLoads>(scenario));
+  CHECK(result.gain_maps.profiles.has_value() == std::holds_alternative<PointForces>(scenario));
 }
 
 TEST_CASE("run_lqr_study: the collocated and banded controllers", "[studies][lqr_study]") {
-  LqrStudySpec spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
+  LqrStudySpec spec = small_spec(beamlqr::studies::paper_study_options(PointForces{}));
   spec.controller = beamlqr::studies::CollocatedController{};
   const LqrStudyResult collocated = beamlqr::studies::run_lqr_study(spec);
   REQUIRE(collocated.collocated.has_value());
@@ -96,7 +99,7 @@ TEST_CASE("run_lqr_study: the collocated and banded controllers", "[studies][lqr
 
 TEST_CASE("make_beam_study: the L2 cost with a = 1, b = 0.01 is the paper's state weight",
           "[studies][cost]") {
-  const beamlqr::studies::BeamStudy paper = beamlqr::test::small_study(LqrScenario::Distributed, 6);
+  const beamlqr::studies::BeamStudy paper = beamlqr::test::small_study(NodalLoads{}, 6);
   BeamStudyOptions setup = field_setup(beamlqr::studies::NodalLoads{});
   setup.parameters.elements = 6;
   const beamlqr::studies::BeamStudy l2 = beamlqr::studies::make_beam_study(setup);
@@ -135,7 +138,7 @@ TEST_CASE("Field costs: nodal loads and a control field are one optimal control 
 
 TEST_CASE("run_lqr_study: the cross-check window is capped at a number of periods",
           "[studies][lqr_study]") {
-  LqrStudySpec spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
+  LqrStudySpec spec = small_spec(beamlqr::studies::paper_study_options(PointForces{}));
   spec.cross_check_max_periods = 0.5;
   const LqrStudyResult result = beamlqr::studies::run_lqr_study(spec);
   const double period = 2.0 * std::acos(-1.0) / result.study.modal.frequencies.maxCoeff();
@@ -152,7 +155,7 @@ TEST_CASE("run_lqr_study: the cross-check window is capped at a number of period
 
 TEST_CASE("run_lqr_study: every phase's time is recorded", "[studies][lqr_study]") {
   const LqrStudyResult result = beamlqr::studies::run_lqr_study(
-      small_spec(beamlqr::studies::paper_study_options(LqrScenario::Distributed)));
+      small_spec(beamlqr::studies::paper_study_options(NodalLoads{})));
   const beamlqr::studies::LqrStudyTimings& seconds = result.seconds;
   for (const double phase :
        {seconds.care, seconds.performance, seconds.responses, seconds.cross_check, seconds.bands}) {
@@ -163,7 +166,7 @@ TEST_CASE("run_lqr_study: every phase's time is recorded", "[studies][lqr_study]
 }
 
 TEST_CASE("run_lqr_study: other supports", "[studies][lqr_study]") {
-  BeamStudyOptions setup = beamlqr::studies::paper_study_options(LqrScenario::Point);
+  BeamStudyOptions setup = beamlqr::studies::paper_study_options(PointForces{});
   setup.boundary_condition = beamlqr::fem::BoundaryCondition::ClampedFree;
   const LqrStudyResult result = beamlqr::studies::run_lqr_study(small_spec(setup));
   CHECK(result.study.problem.A.rows() == 4 * 6);  // only the clamped end removes DOFs
@@ -189,11 +192,11 @@ TEST_CASE("run_lqr_study and make_beam_study refuse invalid specs", "[studies][e
   for (const std::vector<double>& bad :
        {std::vector<double>{std::nan(""), 0.5}, std::vector<double>{0.5, 7.0},
         std::vector<double>{0.0}, std::vector<double>{}}) {
-    spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
+    spec = small_spec(beamlqr::studies::paper_study_options(PointForces{}));
     spec.setup.layout = beamlqr::studies::PointForces{bad};
     CHECK_THROWS_AS(run_lqr_study(spec), std::invalid_argument);
   }
-  spec = small_spec(beamlqr::studies::paper_study_options(LqrScenario::Point));
+  spec = small_spec(beamlqr::studies::paper_study_options(PointForces{}));
   spec.saturation_limit = 0.0;
   CHECK_THROWS_WITH(run_lqr_study(spec), Catch::Contains("saturation"));
   spec.saturation_limit = std::numeric_limits<double>::infinity();

@@ -13,8 +13,10 @@
 namespace {
 
 using beamlqr::fem::ModeNormalization;
+using beamlqr::studies::ActuatorLayout;
 using beamlqr::studies::BeamStudy;
-using beamlqr::studies::LqrScenario;
+using beamlqr::studies::NodalLoads;
+using beamlqr::studies::PointForces;
 using beamlqr::test::small_study;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -26,7 +28,7 @@ constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 TEST_CASE("Phi^-1 = M_m^-1 Phi^T M is a left inverse of the shapes", "[studies][eq44]") {
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
-  const BeamStudy study = small_study(LqrScenario::Distributed, 6, normalization);
+  const BeamStudy study = small_study(NodalLoads{}, 6, normalization);
   const MatrixXd inverse = beamlqr::studies::modal_coordinate_map(study.modal, study.model.mass());
   const MatrixXd& shapes = study.modal.shapes;
   const auto n = static_cast<double>(shapes.rows());
@@ -49,7 +51,8 @@ TEST_CASE("Phi^-1 = M_m^-1 Phi^T M is a left inverse of the shapes", "[studies][
 TEST_CASE("eq. 44 round trip: nodal gains times Phi give the modal gains", "[studies][eq44]") {
   const ModeNormalization normalization =
       GENERATE(ModeNormalization::MassNormalized, ModeNormalization::UnitMaximum);
-  const LqrScenario scenario = GENERATE(LqrScenario::Distributed, LqrScenario::Point);
+  const ActuatorLayout scenario =
+      GENERATE(ActuatorLayout{NodalLoads{}}, ActuatorLayout{PointForces{}});
   const BeamStudy study = small_study(scenario, 6, normalization);
   const auto& problem = study.problem;
   const beamlqr::control::CareResult lqr = beamlqr::test::lqr_of(study);
@@ -71,8 +74,7 @@ TEST_CASE("eq. 44 round trip: nodal gains times Phi give the modal gains", "[stu
 }
 
 TEST_CASE("distributed gain blocks reassemble the nodal feedback", "[studies][eq44]") {
-  const BeamStudy study =
-      small_study(LqrScenario::Distributed, 6, ModeNormalization::MassNormalized);
+  const BeamStudy study = small_study(NodalLoads{}, 6, ModeNormalization::MassNormalized);
   const int dofs = static_cast<int>(study.model.free_dofs());
   const beamlqr::studies::NodalGains nodal{MatrixXd::Random(dofs, dofs),
                                            MatrixXd::Random(dofs, dofs)};
@@ -118,7 +120,7 @@ TEST_CASE("distributed gain blocks reassemble the nodal feedback", "[studies][eq
 }
 
 TEST_CASE("nodal gain functions reject non-conforming sizes", "[studies][eq44]") {
-  const BeamStudy study = small_study(LqrScenario::Point, 6, ModeNormalization::MassNormalized);
+  const BeamStudy study = small_study(PointForces{}, 6, ModeNormalization::MassNormalized);
   const auto dofs = study.model.free_dofs();
   CHECK_THROWS_AS(
       beamlqr::studies::nodal_gains(MatrixXd::Zero(3, 5), study.modal, study.model.mass()),

@@ -11,13 +11,13 @@
 
 namespace beamlqr::test {
 
-/// The Section 3.4 set-up of `scenario` on a beam of `elements` elements; point actuators at
+/// The Section 3.4 set-up with `layout` on a beam of `elements` elements; point actuators at
 /// `actuator_fractions` of the length when given (the paper's 1/3, 1/2, 2/3 otherwise).
 inline studies::BeamStudy small_study(
-    studies::LqrScenario scenario, int elements,
+    const studies::ActuatorLayout& layout, int elements,
     fem::ModeNormalization normalization = fem::ModeNormalization::MassNormalized,
     std::vector<double> actuator_fractions = {}) {
-  studies::BeamStudyOptions options = studies::paper_study_options(scenario);
+  studies::BeamStudyOptions options = studies::paper_study_options(layout);
   options.parameters.elements = elements;
   std::get<studies::ModalWeightCost>(options.cost).normalization = normalization;
   if (!actuator_fractions.empty())

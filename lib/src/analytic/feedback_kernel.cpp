@@ -7,6 +7,7 @@
 #include "beamlqr/analytic/spectrum.hpp"
 #include "beamlqr/core/allocation_budget.hpp"
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 
 namespace beamlqr::analytic {
 namespace {
@@ -105,12 +106,19 @@ const char* to_string(FeedbackKernel kernel) noexcept {
   return "green";
 }
 
+FeedbackKernel parse_feedback_kernel(const std::string& text) {
+  return parse_name(text, kFeedbackKernels, "kernel");
+}
+
 ModalKernelWeights feedback_kernel_weights(FeedbackKernel kernel, int ntr, CostWeighting cost,
                                            ModeNormalization normalization, double control_weight) {
   require(ntr >= 1, "feedback_kernel_weights: ntr must be >= 1, got " + std::to_string(ntr));
   require(std::isfinite(control_weight) && control_weight > 0.0,
           "feedback_kernel_weights: the control weight c must be finite and positive, got " +
               std::to_string(control_weight));
+  require(normalization != ModeNormalization::UnitMaximum,
+          "feedback_kernel_weights: the unit-max normalization applies to the finite element "
+          "beam only (expected 'mass' or 'paper')");
   constexpr std::int64_t kVectors = 3;  // weights, regular weights, the roots
   require_allocation("feedback_kernel_weights: " + std::to_string(ntr) + " modes (3 vectors)",
                      ByteCount::doubles(kVectors * ntr));

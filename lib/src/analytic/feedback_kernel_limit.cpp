@@ -26,7 +26,7 @@ FeedbackKernelLimit feedback_kernel_limit(FeedbackKernel kernel, CostWeighting c
                      ByteCount::dense_matrix(points.size(), std::max(ntr, 0)) +
                          ByteCount::doubles(kModalVectors * std::max(ntr, 0) + points.size()));
   const ModalKernelWeights weights =
-      feedback_kernel_weights(kernel, ntr, cost, ModeNormalization::UnitL2, control_weight);
+      feedback_kernel_weights(kernel, ntr, cost, ModeNormalization::MassNormalized, control_weight);
   const double c = weights.green_coefficient;
 
   // Weights of K_reg - c G: r_n - c / gamma_n. Each term's rounding is ~ eps c / gamma_n, so

@@ -9,6 +9,7 @@
 
 #include "beamlqr/analytic/spectrum.hpp"
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 
 namespace beamlqr::analytic {
 namespace {
@@ -56,6 +57,10 @@ const char* to_string(InitialStates states) noexcept {
       return "equal-energy";
   }
   return "unknown";
+}
+
+InitialStates parse_initial_states(const std::string& text) {
+  return parse_name(text, kInitialStates, "initial states");
 }
 
 void NormalisedLawProblem::validate() const {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 
 namespace beamlqr::analytic {
 namespace {
@@ -18,6 +19,10 @@ void require_modal_stiffness(double gamma, const char* function) {
 
 const char* to_string(CostWeighting cost) noexcept {
   return cost == CostWeighting::State ? "state" : "energy";
+}
+
+CostWeighting parse_cost_weighting(const std::string& text) {
+  return parse_name(text, kCostWeightings, "cost");
 }
 
 // Derivation. In the unit-norm modes, w = sum q_n h^_n, the beam, the state cost and the

@@ -17,10 +17,21 @@ void require_unit_interval(double x) {
                                 std::to_string(x));
 }
 
+// The analytic modes have no nodes to take a maximum over.
+ModeNormalization analytic_normalization(ModeNormalization normalization) {
+  require(normalization != ModeNormalization::UnitMaximum,
+          std::string("ClampedClampedMode: the ") + to_string(normalization) +
+              " normalization applies to the finite element beam only (expected 'mass' or "
+              "'paper')");
+  return normalization;
+}
+
 }  // namespace
 
 ClampedClampedMode::ClampedClampedMode(int n, ModeNormalization normalization)
-    : index_(n), normalization_(normalization), k_(clamped_clamped_root(n)) {
+    : index_(n),
+      normalization_(analytic_normalization(normalization)),
+      k_(clamped_clamped_root(n)) {
   sigma_ = clamped_clamped_sigma(k_);
   const double e1 = std::exp(-k_);
   a_ = (std::cos(k_) - std::sin(k_) - e1) / (1.0 - e1 * e1 - 2.0 * e1 * std::sin(k_));

@@ -1,4 +1,4 @@
-#include "hamiltonian_balancing.hpp"
+#include "beamlqr/control/detail/hamiltonian_balancing.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,11 +10,11 @@
 namespace beamlqr::control::detail {
 
 /// Replaces `matrix` by its inverse and sets log|det|; false if it is singular (a zero
-/// pivot) or the inverse is not finite. Same contract as LuSymmetricInverse<double>, about
-/// three times faster at the orders of the beam Hamiltonians (benchmarks/eigen_blas). LU
+/// pivot) or the inverse is not finite; 2 n^3 flops (dgetrf + dgetri). Same contract as
+/// LuSymmetricInverse<double>, in blocked LAPACK (benchmarks/eigen_blas compares them). LU
 /// rather than a symmetric indefinite inverse, although the iterate is symmetric and that
-/// would halve the flops: LAPACK's dsytrf + dsytri2 (or dsytrf_rk + dsytri_3) take 1.6-2.4x
-/// the time of dgetrf + dgetri at orders 392 to 1592 (bench_symmetric_inverse, one core).
+/// would halve the flops: LAPACK's symmetric indefinite inverses (dsytrf + dsytri2, dsytrf_rk
+/// + dsytri_3) are less blocked and slower at these orders (bench_symmetric_inverse).
 struct LapackInverse {
   bool operator()(Eigen::MatrixXd& matrix, double& log_abs_determinant) const;
 };
@@ -26,8 +26,7 @@ std::optional<Eigen::MatrixXd> inverse_if_conditioned(const Eigen::MatrixXd& mat
                                                       double min_rcond, double* rcond);
 
 /// The dense kernels of care_doubling in LAPACK/BLAS (dgetrf + dgecon + dgetrs, dgemm):
-/// same contract as EigenDoublingKernels<double>, several times faster (OpenBLAS uses the
-/// machine's vector units, which a portable build of Eigen does not).
+/// same contract as EigenDoublingKernels<double>, through the machine's optimized BLAS.
 struct LapackDoublingKernels {
   /// Overwrites rhs by M^-1 rhs (M destroyed); false if the reciprocal 1-norm condition
   /// estimate of M is below eps or the solution is not finite.

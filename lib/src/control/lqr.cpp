@@ -2,15 +2,14 @@
 
 #include <string>
 
+#include "beamlqr/control/detail/hamiltonian_balancing.hpp"
+#include "beamlqr/control/detail/input_checks.hpp"
 #include "beamlqr/control/lyapunov.hpp"
-#include "hamiltonian_balancing.hpp"
 
 namespace beamlqr::control {
 namespace {
 
-std::string size_text(const Eigen::Ref<const Eigen::MatrixXd>& M) {
-  return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
-}
+using detail::size_text;
 
 void require_size(const char* name, const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index rows,
                   Eigen::Index cols) {
@@ -55,14 +54,8 @@ StaticGainCost static_gain_cost(const Eigen::Ref<const Eigen::MatrixXd>& A,
   const Eigen::MatrixXd closed_loop = A - B * F;
   Eigen::MatrixXd weight = Q + F.transpose() * R * F;
   weight = (weight + weight.transpose().eval()) / 2.0;
-  require((Q - Q.transpose()).cwiseAbs().maxCoeff() <= 4.0 * static_cast<double>(n + 4) *
-                                                           Eigen::NumTraits<double>::epsilon() *
-                                                           Q.cwiseAbs().maxCoeff(),
-          "static_gain_cost: Q is not symmetric");
-  require((R - R.transpose()).cwiseAbs().maxCoeff() <= 4.0 * static_cast<double>(m + 4) *
-                                                           Eigen::NumTraits<double>::epsilon() *
-                                                           R.cwiseAbs().maxCoeff(),
-          "static_gain_cost: R is not symmetric");
+  detail::require_symmetric("static_gain_cost", "Q", Q);
+  detail::require_symmetric("static_gain_cost", "R", R);
   // Balanced coordinates x = D x~ (as in solve_care): stiff modal models have entries from
   // 1 to omega_max^2 in A - B F, and the Lyapunov solve in the caller's coordinates would
   // lose those orders of magnitude in the small entries of X.

@@ -2,11 +2,11 @@
 
 #include <string>
 
+#include "beamlqr/control/detail/hamiltonian_balancing.hpp"
+#include "beamlqr/control/detail/input_checks.hpp"
+#include "beamlqr/control/detail/text.hpp"
 #include "beamlqr/control/riccati_scaling.hpp"
-#include "hamiltonian_balancing.hpp"
-#include "input_checks.hpp"
 #include "real_schur.hpp"
-#include "text.hpp"
 
 namespace beamlqr::control {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <complex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -152,6 +154,91 @@ bool invert(DistributedMatrix& M, double& log_abs_determinant) {
   pdgetri_(&n, M.local_data(), &one, &one, M.descriptor_data(), pivots.data(), work.data(), &lwork,
            iwork.data(), &liwork, &info);
   return !any_on(grid.communicator(), info != 0) && all_finite(M);
+}
+
+Eigen::VectorXcd eigenvalues(const DistributedMatrix& M) {
+  // pdlahqr needs square blocks of at least kMinimumBlock: a smaller block is copied onto a
+  // grid of the same processes with that block.
+  constexpr int kMinimumBlock = 6;
+  std::optional<ProcessGrid> wider;
+  if (M.grid().block_size() < kMinimumBlock)
+    wider.emplace(M.grid().communicator(), M.grid().process_rows(), M.grid().process_cols(),
+                  kMinimumBlock);
+  const ProcessGrid& grid = wider ? *wider : M.grid();
+  const int n = M.rows(), one = 1, block = grid.block_size();
+  DistributedMatrix H = copy_to(M, grid);
+  const int query = -1;
+  int info = 0;
+  std::vector<double> tau(static_cast<std::size_t>(std::max(1, H.local_cols())) + 1);
+  std::vector<double> work_query(kQueryPadding, 0.0);
+  pdgehrd_(&n, &one, &n, H.local_data(), &one, &one, H.descriptor_data(), tau.data(),
+           work_query.data(), &query, &info);
+  // PDGEHRD's minimum: NB (NB + max(LOCr, LOCc) + 1) (ScaLAPACK Users' Guide).
+  const std::int64_t local_extent = std::max(H.local_rows(), H.local_cols()) + 1;
+  int lwork = workspace_size(grid.communicator(), "pdgehrd", work_query[0],
+                             std::int64_t{block} * (block + local_extent), sizeof(double));
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  pdgehrd_(&n, &one, &n, H.local_data(), &one, &one, H.descriptor_data(), tau.data(), work.data(),
+           &lwork, &info);
+  require_on_all(grid.communicator(), info != 0,
+                 "eigenvalues: pdgehrd failed with info = " + std::to_string(info));
+  // The reflectors below the subdiagonal are not part of the Hessenberg form.
+  auto local = H.local();
+  for (int j = 0; j < H.local_cols(); ++j) {
+    const int column = H.global_col(j);
+    for (int i = 0; i < H.local_rows(); ++i)
+      if (H.global_row(i) > column + 1) local(i, j) = 0.0;
+  }
+  // The Schur form T (wantt): its eigenvalues are those of its 1 x 1 and 2 x 2 diagonal
+  // blocks, read from the three central diagonals, each entry from the one process that owns
+  // it (pdlahqr's own WR, WI are local output).
+  const int want_schur_form = 1, no_vectors = 0;
+  std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
+  double z_unused = 0.0;
+  // PDLAHQR's minimum: 3 N + max(2 max(LLD) + 2 LOCc(N), 7 ceil(N / NB) / lcm(P_r, P_c)).
+  const std::int64_t minimum =
+      3L * n + 2L * H.leading_dimension() + 2L * H.local_cols() + 7L * (n / block + 1);
+  lwork = workspace_size(grid.communicator(), "pdlahqr", 0.0, minimum, sizeof(double));
+  work.assign(static_cast<std::size_t>(lwork), 0.0);
+  std::vector<int> iwork(static_cast<std::size_t>(n) + 16);
+  const int ilwork = static_cast<int>(iwork.size());
+  pdlahqr_(&want_schur_form, &no_vectors, &n, &one, &n, H.local_data(), H.descriptor_data(),
+           wr.data(), wi.data(), &one, &n, &z_unused, H.descriptor_data(), work.data(), &lwork,
+           iwork.data(), &ilwork, &info);
+  if (any_on(grid.communicator(), info != 0))
+    throw NumericalError("eigenvalues: pdlahqr did not converge (info = " + std::to_string(info) +
+                         ")");
+  // diagonals[k] = T(k, k), [n + k] = T(k + 1, k), [2n + k] = T(k, k + 1).
+  std::vector<double> diagonals(3 * static_cast<std::size_t>(n), 0.0);
+  const auto at = [n](int offset, int k) { return static_cast<std::size_t>(offset * n + k); };
+  for (int j = 0; j < H.local_cols(); ++j) {
+    const int column = H.global_col(j);
+    for (int i = 0; i < H.local_rows(); ++i) {
+      const int row = H.global_row(i);
+      if (row == column) diagonals[at(0, row)] = local(i, j);
+      if (row == column + 1) diagonals[at(1, column)] = local(i, j);
+      if (row + 1 == column) diagonals[at(2, row)] = local(i, j);
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, diagonals.data(), static_cast<int>(diagonals.size()), MPI_DOUBLE,
+                MPI_SUM, grid.communicator());
+  Eigen::VectorXcd values(n);
+  for (int k = 0; k < n; ++k) {
+    if (k + 1 < n && diagonals[at(1, k)] != 0.0) {
+      // The 2 x 2 block [a, b; c, d]: (a + d) / 2 +- sqrt(((a - d) / 2)^2 + b c).
+      const double a = diagonals[at(0, k)], d = diagonals[at(0, k + 1)];
+      const double b = diagonals[at(2, k)], c = diagonals[at(1, k)];
+      const double mean = (a + d) / 2.0, half = (a - d) / 2.0;
+      const double discriminant = half * half + b * c;
+      const std::complex<double> root = std::sqrt(std::complex<double>(discriminant, 0.0));
+      values(k) = mean + root;
+      values(k + 1) = mean - root;
+      ++k;
+    } else {
+      values(k) = diagonals[at(0, k)];
+    }
+  }
+  return values;
 }
 
 bool least_squares(DistributedMatrix& A, DistributedMatrix& B) {

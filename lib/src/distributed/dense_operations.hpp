@@ -53,6 +53,12 @@ void add_to_diagonal(DistributedMatrix& M, Block b, double value);
 /// solution is not finite (pdgels does not test the rank).
 [[nodiscard]] bool least_squares(DistributedMatrix& A, DistributedMatrix& B);
 
+/// The eigenvalues of the square M, the same on every process: the Hessenberg form (pdgehrd,
+/// about 10/3 n^3 flops) and its eigenvalues by the multishift QR of pdlahqr (about 10 n^3
+/// flops, no Schur vectors). Collective.
+/// @throws beamlqr::NumericalError on every process if pdlahqr does not converge.
+[[nodiscard]] Eigen::VectorXcd eigenvalues(const DistributedMatrix& M);
+
 /// M copied onto `grid`, a grid of M's processes with another block size (pdgemr2d).
 /// Collective.
 [[nodiscard]] DistributedMatrix copy_to(const DistributedMatrix& M, const ProcessGrid& grid);

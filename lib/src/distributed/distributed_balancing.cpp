@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "hamiltonian_balancing.hpp"  // lib/src/control: balancing_step, block_scaling_exponent
+#include "beamlqr/control/detail/hamiltonian_balancing.hpp"
 
 namespace beamlqr::distributed::detail {
 namespace {

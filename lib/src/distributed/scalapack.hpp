@@ -49,6 +49,12 @@ void pdgels_(const char* trans, const int* m, const int* n, const int* nrhs, dou
              const int* ia, const int* ja, const int* desca, double* b, const int* ib,
              const int* jb, const int* descb, double* work, const int* lwork, int* info,
              std::size_t);
+void pdgehrd_(const int* n, const int* ilo, const int* ihi, double* a, const int* ia, const int* ja,
+              const int* desca, double* tau, double* work, const int* lwork, int* info);
+void pdlahqr_(const int* wantt, const int* wantz, const int* n, const int* ilo, const int* ihi,
+              double* a, const int* desca, double* wr, double* wi, const int* iloz, const int* ihiz,
+              double* z, const int* descz, double* work, const int* lwork, int* iwork,
+              const int* ilwork, int* info);
 double pdlange_(const char* norm, const int* m, const int* n, const double* a, const int* ia,
                 const int* ja, const int* desca, double* work, std::size_t);
 }

@@ -5,9 +5,11 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
 
 namespace beamlqr::fem {
 namespace {
@@ -33,10 +35,11 @@ void require_valid_weights(const FieldCostWeights& weights, const char* function
 const char* to_string(FieldCost cost) noexcept { return cost == FieldCost::L2 ? "l2" : "energy"; }
 
 FieldCost parse_field_cost(const std::string& text) {
-  if (text == "l2") return FieldCost::L2;
-  if (text == "energy") return FieldCost::Energy;
-  throw std::invalid_argument("parse_field_cost: unknown field cost '" + text +
-                              "' (expected 'l2' or 'energy')");
+  try {
+    return parse_name(text, kFieldCosts, "field cost");
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("parse_field_cost: ") + error.what());
+  }
 }
 
 // Sections 1-2: int rho A w^2 = q^T M q, int EI w_xx^2 = q^T K q, int rho A u^2 = u^T M u.

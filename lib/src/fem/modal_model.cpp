@@ -48,6 +48,9 @@ ModalModel compute_modal_model(const BeamModel& model, const ModalOptions& optio
   require(options.modes == -1 || (options.modes >= 1 && options.modes <= n),
           "compute_modal_model: modes must be -1 (all) or in [1, " + std::to_string(n) + "], got " +
               std::to_string(options.modes));
+  require(options.normalization != ModeNormalization::Paper,
+          "compute_modal_model: the paper normalization applies to the analytic modes only "
+          "(expected 'mass' or 'unit-max')");
   const Eigen::Index kept = options.modes == -1 ? n : options.modes;
   require_allocation(
       "compute_modal_model: " + std::to_string(kept) + " modes of " + std::to_string(n) +

@@ -4,9 +4,10 @@
 #include <stdexcept>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/name_table.hpp"
+#include "beamlqr/core/overloaded.hpp"
 #include "beamlqr/fem/consistent_cost.hpp"
 #include "beamlqr/fem/loads.hpp"
-#include "overloaded.hpp"
 
 namespace beamlqr::studies {
 namespace {
@@ -33,11 +34,7 @@ const char* to_string(const ActuatorLayout& layout) noexcept {
 }
 
 ActuatorLayout parse_actuator_layout(const std::string& text) {
-  if (text == "nodal") return NodalLoads{};
-  if (text == "field") return ControlField{};
-  if (text == "point") return PointForces{};
-  throw std::invalid_argument("unknown actuator layout '" + text +
-                              "' (expected 'nodal', 'field' or 'point')");
+  return parse_alternative<ActuatorLayout>(text, "actuator layout");
 }
 
 Eigen::MatrixXd nodal_input_matrix(const fem::BeamModel& model, const ActuatorLayout& layout) {
@@ -56,8 +53,11 @@ Eigen::MatrixXd nodal_input_matrix(const fem::BeamModel& model, const ActuatorLa
 
 std::vector<double> actuator_positions_m(const fem::BeamModel& model,
                                          const ActuatorLayout& layout) {
-  const auto* point = std::get_if<PointForces>(&layout);
-  return point ? point_positions(model, *point) : std::vector<double>{};
+  return std::visit(
+      Overloaded{[](const NodalLoads&) { return std::vector<double>{}; },
+                 [](const ControlField&) { return std::vector<double>{}; },
+                 [&](const PointForces& point) { return point_positions(model, point); }},
+      layout);
 }
 
 }  // namespace beamlqr::studies

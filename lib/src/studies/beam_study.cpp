@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/overloaded.hpp"
 #include "beamlqr/fem/consistent_cost.hpp"
 #include "beamlqr/fem/modal_state_space.hpp"
 #include "beamlqr/studies/nodal_gains.hpp"
-#include "overloaded.hpp"
 
 namespace beamlqr::studies {
 namespace {
@@ -28,13 +29,24 @@ double weight_or_default(const std::optional<double>& weight, double layout_defa
 }
 
 fem::ModeNormalization normalization_of(const StudyCost& cost) {
-  const auto* paper = std::get_if<ModalWeightCost>(&cost);
-  return paper ? paper->normalization : fem::ModeNormalization::MassNormalized;
+  return std::visit(
+      Overloaded{[](const ModalWeightCost& paper) { return paper.normalization; },
+                 [](const FieldCostSpec&) { return fem::ModeNormalization::MassNormalized; }},
+      cost);
 }
 
-// Paper eqs. 43 and 45: Q = diag(I, w I), R = r I, 0.01 or (point forces) 0.1 by default.
-void set_modal_weights(const ModalWeightCost& cost, bool point, LqrProblem& problem) {
-  const double layout_default = point ? 0.1 : 0.01;
+// The paper's default w and r of a layout: 0.01 (eq. 43) or, for point forces, 0.1 (eq. 45).
+double paper_default_weight(const ActuatorLayout& layout) {
+  return std::visit(
+      Overloaded{[](const NodalLoads&) { return 0.01; }, [](const ControlField&) { return 0.01; },
+                 [](const PointForces&) { return 0.1; }},
+      layout);
+}
+
+// Paper eqs. 43 and 45: Q = diag(I, w I), R = r I, with the layout's default weights.
+void set_modal_weights(const ModalWeightCost& cost, const ActuatorLayout& layout,
+                       LqrProblem& problem) {
+  const double layout_default = paper_default_weight(layout);
   const double w = weight_or_default(cost.velocity_weight, layout_default, "velocity weight");
   const double r = weight_or_default(cost.input_weight, layout_default, "input weight");
   const Eigen::Index modes = problem.A.rows() / 2;
@@ -49,10 +61,16 @@ void set_modal_weights(const ModalWeightCost& cost, bool point, LqrProblem& prob
 void set_field_weights(const FieldCostSpec& spec, const fem::BeamModel& model,
                        const fem::ModalModel& modal, const ActuatorLayout& layout,
                        LqrProblem& problem) {
-  require(!std::holds_alternative<PointForces>(layout),
-          std::string("make_beam_study: the ") + fem::to_string(spec.kind) +
-              " cost weighs the field integral of u^2, which point forces do not have "
-              "(use the paper's cost)");
+  // The input weight of each layout: c M of the field itself, or c M^-1 of nodal loads.
+  const bool control_field = std::visit(
+      Overloaded{[](const NodalLoads&) { return false; }, [](const ControlField&) { return true; },
+                 [&](const PointForces&) -> bool {
+                   throw std::invalid_argument(
+                       std::string("make_beam_study: the ") + fem::to_string(spec.kind) +
+                       " cost weighs the field integral of u^2, which point forces do not have "
+                       "(use the paper's cost)");
+                 }},
+      layout);
   const fem::NodalCost nodal = fem::consistent_cost(model, spec.kind, spec.weights);
   const Eigen::MatrixXd& phi = modal.shapes;
   const Eigen::Index modes = phi.cols();
@@ -61,19 +79,22 @@ void set_field_weights(const FieldCostSpec& spec, const fem::BeamModel& model,
   problem.Q.bottomRightCorner(modes, modes) = phi.transpose() * (nodal.velocity * phi);
   // Phi^T S Phi is symmetric in exact arithmetic; make it so in floating point.
   problem.Q = (0.5 * (problem.Q + problem.Q.transpose())).eval();
-  if (std::holds_alternative<ControlField>(layout)) {
-    problem.R = Eigen::MatrixXd(nodal.control);
-  } else {
-    problem.R = fem::nodal_load_control_weight(model, spec.weights.control);
-  }
+  problem.R = control_field ? Eigen::MatrixXd(nodal.control)
+                            : fem::nodal_load_control_weight(model, spec.weights.control);
 }
 
 }  // namespace
 
-BeamStudyOptions paper_study_options(LqrScenario scenario) {
+BeamStudyOptions paper_study_options(const ActuatorLayout& layout) {
   BeamStudyOptions options;
-  if (scenario == LqrScenario::Point) options.layout = PointForces{};
+  options.layout = layout;
   return options;
+}
+
+LqrProblem make_lqr_problem(const ActuatorLayout& layout, const fem::BeamParameters& parameters) {
+  BeamStudyOptions options = paper_study_options(layout);
+  options.parameters = parameters;
+  return make_beam_study(options).problem;
 }
 
 BeamStudy make_beam_study(const BeamStudyOptions& options) {
@@ -99,8 +120,7 @@ BeamStudy make_beam_study(const BeamStudyOptions& options) {
   problem.A = std::move(state_space.A);
   problem.B = std::move(state_space.B);
   std::visit(Overloaded{[&](const ModalWeightCost& cost) {
-                          set_modal_weights(
-                              cost, std::holds_alternative<PointForces>(options.layout), problem);
+                          set_modal_weights(cost, options.layout, problem);
                         },
                         [&](const FieldCostSpec& spec) {
                           set_field_weights(spec, model, modal, options.layout, problem);
@@ -114,11 +134,17 @@ BeamStudy make_beam_study(const BeamStudyOptions& options) {
 }
 
 Eigen::VectorXd input_node_positions(const BeamStudy& study) {
-  if (study.actuator_positions_m.empty()) return free_dof_node_positions(study.model);
-  return Eigen::Map<const Eigen::VectorXd>(
-             study.actuator_positions_m.data(),
-             static_cast<Eigen::Index>(study.actuator_positions_m.size())) /
-         study.model.parameters().element_length();
+  const auto at_free_dofs = [&] { return free_dof_node_positions(study.model); };
+  return std::visit(
+      Overloaded{[&](const NodalLoads&) { return at_free_dofs(); },
+                 [&](const ControlField&) { return at_free_dofs(); },
+                 [&](const PointForces&) -> Eigen::VectorXd {
+                   return Eigen::Map<const Eigen::VectorXd>(
+                              study.actuator_positions_m.data(),
+                              static_cast<Eigen::Index>(study.actuator_positions_m.size())) /
+                          study.model.parameters().element_length();
+                 }},
+      study.layout);
 }
 
 }  // namespace beamlqr::studies

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/overloaded.hpp"
 
 namespace beamlqr::studies {
 
@@ -25,19 +26,24 @@ LocalitySummary summarize_locality(std::string name, const analysis::GainLocalit
   return summary;
 }
 
-GainMaps gain_maps(const BeamStudy& study, const NodalGains& nodal) {
+namespace {
+
+// One input per free DOF (nodal loads, a control field): the eight square gain blocks.
+GainMaps block_maps(const BeamStudy& study, const NodalGains& nodal, double spacing) {
   GainMaps maps;
-  const double spacing = study.model.parameters().element_length();
-  if (study.actuator_positions_m.empty()) {
-    const DistributedGainBlocks& blocks =
-        maps.blocks.emplace(distributed_gain_blocks(nodal, study.model));
-    const Eigen::VectorXd positions = blocks.nodes.cast<double>();
-    for (const auto& [name, block] : blocks.named()) {
-      maps.locality.push_back(
-          summarize_locality(name, analysis::GainLocality(*block, positions, positions), spacing));
-    }
-    return maps;
+  const DistributedGainBlocks& blocks =
+      maps.blocks.emplace(distributed_gain_blocks(nodal, study.model));
+  const Eigen::VectorXd positions = blocks.nodes.cast<double>();
+  for (const auto& [name, block] : blocks.named()) {
+    maps.locality.push_back(
+        summarize_locality(name, analysis::GainLocality(*block, positions, positions), spacing));
   }
+  return maps;
+}
+
+// Point forces: the deflection gain profiles of each force along the beam.
+GainMaps profile_maps(const BeamStudy& study, const NodalGains& nodal, double spacing) {
+  GainMaps maps;
   const DeflectionGainProfiles& profiles =
       maps.profiles.emplace(deflection_gain_profiles(nodal, study.model));
   const Eigen::VectorXd rows = input_node_positions(study);
@@ -47,6 +53,17 @@ GainMaps gain_maps(const BeamStudy& study, const NodalGains& nodal) {
   maps.locality.push_back(summarize_locality(
       "f_2z", analysis::GainLocality(profiles.velocity, rows, columns), spacing));
   return maps;
+}
+
+}  // namespace
+
+GainMaps gain_maps(const BeamStudy& study, const NodalGains& nodal) {
+  const double spacing = study.model.parameters().element_length();
+  return std::visit(
+      Overloaded{[&](const NodalLoads&) { return block_maps(study, nodal, spacing); },
+                 [&](const ControlField&) { return block_maps(study, nodal, spacing); },
+                 [&](const PointForces&) { return profile_maps(study, nodal, spacing); }},
+      study.layout);
 }
 
 }  // namespace beamlqr::studies

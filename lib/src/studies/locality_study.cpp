@@ -7,6 +7,7 @@
 
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/core/error.hpp"
+#include "beamlqr/core/overloaded.hpp"
 #include "beamlqr/studies/collocated_controller.hpp"
 #include "beamlqr/studies/nodal_gains.hpp"
 #include "proven_solution.hpp"
@@ -101,8 +102,8 @@ LocalityRow run_case(const LocalityCase& locality_case, int elements,
 }  // namespace
 
 std::vector<LocalityCase> default_locality_cases() {
-  BeamStudyOptions paper_nodal = paper_study_options(LqrScenario::Distributed);
-  BeamStudyOptions paper_point = paper_study_options(LqrScenario::Point);
+  BeamStudyOptions paper_nodal = paper_study_options(NodalLoads{});
+  BeamStudyOptions paper_point = paper_study_options(PointForces{});
   std::vector<LocalityCase> cases{{"paper/nodal", paper_nodal}, {"paper/point", paper_point}};
   for (const fem::FieldCost kind : {fem::FieldCost::L2, fem::FieldCost::Energy}) {
     FieldCostSpec cost;
@@ -119,10 +120,14 @@ std::vector<LocalityCase> default_locality_cases() {
 }
 
 Eigen::MatrixXd decentralized_rate_gain(const BeamStudy& study) {
-  if (std::holds_alternative<ControlField>(study.layout))
-    return Eigen::MatrixXd::Identity(study.model.free_dofs(), study.model.free_dofs());
-  if (std::holds_alternative<NodalLoads>(study.layout)) return Eigen::MatrixXd(study.model.mass());
-  return study.nodal_input.transpose();
+  return std::visit(
+      Overloaded{
+          [&](const NodalLoads&) -> Eigen::MatrixXd { return Eigen::MatrixXd(study.model.mass()); },
+          [&](const ControlField&) -> Eigen::MatrixXd {
+            return Eigen::MatrixXd::Identity(study.model.free_dofs(), study.model.free_dofs());
+          },
+          [&](const PointForces&) -> Eigen::MatrixXd { return study.nodal_input.transpose(); }},
+      study.layout);
 }
 
 std::vector<LocalityRow> run_locality_study(const LocalityStudySpec& spec) {

@@ -10,7 +10,8 @@
 #include "beamlqr/analysis/gain_locality.hpp"
 #include "beamlqr/control/lqr.hpp"
 #include "beamlqr/core/error.hpp"
-#include "overloaded.hpp"
+#include "beamlqr/core/name_table.hpp"
+#include "beamlqr/core/overloaded.hpp"
 #include "proven_solution.hpp"
 
 namespace beamlqr::studies {
@@ -95,6 +96,10 @@ const char* to_string(const StudyController& controller) noexcept {
                                [](const CollocatedController&) { return "collocated"; },
                                [](const BandedLqrController&) { return "banded"; }},
                     controller);
+}
+
+StudyController parse_study_controller(const std::string& text) {
+  return parse_alternative<StudyController>(text, "controller");
 }
 
 std::vector<int> default_band_half_widths(int elements) {

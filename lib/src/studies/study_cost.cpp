@@ -2,21 +2,34 @@
 
 #include <stdexcept>
 
+#include "beamlqr/core/name_table.hpp"
+#include "beamlqr/core/overloaded.hpp"
+
 namespace beamlqr::studies {
 
 const char* to_string(const StudyCost& cost) noexcept {
-  if (std::holds_alternative<ModalWeightCost>(cost)) return "paper";
-  return fem::to_string(std::get<FieldCostSpec>(cost).kind);
+  return std::visit(
+      Overloaded{[](const ModalWeightCost&) { return "paper"; },
+                 [](const FieldCostSpec& field) { return fem::to_string(field.kind); }},
+      cost);
+}
+
+std::vector<std::string> study_cost_names() {
+  std::vector<std::string> names{to_string(StudyCost(ModalWeightCost{}))};
+  for (const fem::FieldCost kind : fem::kFieldCosts) names.emplace_back(fem::to_string(kind));
+  return names;
 }
 
 StudyCost parse_study_cost(const std::string& text) {
-  if (text == "paper") return ModalWeightCost{};
-  if (text == "l2" || text == "energy") {
+  if (text == to_string(StudyCost(ModalWeightCost{}))) return ModalWeightCost{};
+  for (const fem::FieldCost kind : fem::kFieldCosts) {
+    if (text != fem::to_string(kind)) continue;
     FieldCostSpec spec;
-    spec.kind = fem::parse_field_cost(text);
+    spec.kind = kind;
     return spec;
   }
-  throw std::invalid_argument("unknown cost '" + text + "' (expected 'paper', 'l2' or 'energy')");
+  throw std::invalid_argument("unknown cost '" + text + "' (expected " +
+                              quoted_names(study_cost_names()) + ")");
 }
 
 }  // namespace beamlqr::studies

@@ -41,7 +41,9 @@ def timed(solve, min_time):
 
 
 def measure(scenario, elements, min_time):
-    p = beamlqr.make_lqr_problem(scenario, beamlqr.BeamParameters(elements=elements))
+    # The table's "distributed" rows are the paper's nodal loads (Section 3.4.1).
+    layout = "nodal" if scenario == "distributed" else scenario
+    p = beamlqr.make_lqr_problem(layout, beamlqr.BeamParameters(elements=elements))
     ours_seconds, ours = timed(lambda: beamlqr.solve_care(p.A, p.B, p.Q, p.R), min_time)
     row = {"scenario": scenario, "elements": elements, "states": p.A.shape[0],
            "beamlqr_seconds": ours_seconds, "beamlqr_residual": ours.relative_residual,

@@ -46,7 +46,7 @@ namespace beamlqr::analytic {
 /// regular_weights r_n = w_n - delta_weight are evaluated without cancellation (the
 /// differences rewritten as quotients), to a few eps relative to r_n itself.
 /// With DampingModel::none() and a = b = 1 the result is feedback_kernel_weights(kernel, ntr,
-/// cost, ModeNormalization::UnitL2, c) up to rounding.
+/// cost, ModeNormalization::MassNormalized, c) up to rounding.
 /// @throws std::invalid_argument naming the value unless kernel is Velocity or Position,
 ///   ntr >= 1, a and b are finite and >= 0, c is finite and > 0, and damping.validate() passes.
 /// @throws beamlqr::NumericalError if no stabilizing solution exists (no damping and

@@ -5,6 +5,8 @@
 /// product of mode tables (paper Section 2, eqs. 26-30).
 
 #include <Eigen/Core>
+#include <array>
+#include <string>
 
 #include "beamlqr/analytic/modal_riccati_gains.hpp"
 #include "beamlqr/analytic/modes.hpp"
@@ -21,8 +23,16 @@ enum class FeedbackKernel {
   Green      ///< 1 / gamma_n: the truncated Green's function G of d^4/dx^4 (no gain)
 };
 
+/// Every FeedbackKernel in declaration order: the one list its names are built from.
+inline constexpr std::array<FeedbackKernel, 4> kFeedbackKernels = {
+    FeedbackKernel::Paper, FeedbackKernel::Velocity, FeedbackKernel::Position,
+    FeedbackKernel::Green};
+
 /// Short name of a FeedbackKernel: "paper", "velocity", "position", "green".
 [[nodiscard]] const char* to_string(FeedbackKernel kernel) noexcept;
+
+/// Inverse of to_string(FeedbackKernel). @throws std::invalid_argument naming the text.
+[[nodiscard]] FeedbackKernel parse_feedback_kernel(const std::string& text);
 
 /// The modal weights of one kernel, split as w_n = w_inf + r_n: the distributional delta part
 /// w_inf = lim w_n (beta_inf = 1 for Paper; 1 | sqrt 2 for Velocity and 0 | 1/2 for Position
@@ -38,27 +48,30 @@ struct ModalKernelWeights {
 };
 
 /// The weights w_n, n = 1..ntr, of `kernel` for a table of modes scaled as `normalization`:
-/// for UnitL2 the w_n above; for Paper w_n / ||h_n||^2 (so that Paper weights with the
+/// for MassNormalized the w_n above; for Paper w_n / ||h_n||^2 (so that Paper weights with the
 /// Paper normalisation are alpha_n of eq. 27 and give eq. 30 as written); regular_weights are
 /// scaled likewise, delta_weight is not.
 /// `cost` and `control_weight` c (the cost's u^2 term is c u^2, modal_riccati_gains) matter
 /// for Velocity and Position only; with alpha = beta = 1/c the delta weights are sqrt(beta)
 /// and 0 (State), sqrt(alpha + beta) and alpha/2 (Energy).
-/// @throws std::invalid_argument if ntr < 1 or c is not finite and positive.
+/// @throws std::invalid_argument if ntr < 1, c is not finite and positive, or `normalization`
+///         is UnitMaximum (no analytic meaning).
 /// @throws beamlqr::AllocationError if the 3 ntr doubles (weights, regular weights, roots)
 ///         exceed beamlqr::allocation_limit().
 [[nodiscard]] ModalKernelWeights feedback_kernel_weights(
     FeedbackKernel kernel, int ntr, CostWeighting cost = CostWeighting::State,
-    ModeNormalization normalization = ModeNormalization::UnitL2, double control_weight = 1.0);
+    ModeNormalization normalization = ModeNormalization::MassNormalized,
+    double control_weight = 1.0);
 
 /// Mode table T(i, n - 1) = h_n(points_i), n = 1..ntr, with the stable modes of modes.hpp
 /// (accurate for n up to 10^6).
-/// @throws std::invalid_argument if ntr < 1 or a point lies outside [0, 1].
+/// @throws std::invalid_argument if ntr < 1, a point lies outside [0, 1] or `normalization` is
+///         UnitMaximum.
 /// @throws beamlqr::AllocationError if the points.size() x ntr doubles exceed
 ///         beamlqr::allocation_limit().
 [[nodiscard]] Eigen::MatrixXd clamped_clamped_mode_table(
     const Eigen::Ref<const Eigen::VectorXd>& points, int ntr,
-    ModeNormalization normalization = ModeNormalization::UnitL2);
+    ModeNormalization normalization = ModeNormalization::MassNormalized);
 
 /// K(x_i, xi_j) = sum_n w_n T_x(i, n) T_xi(j, n) = T_x diag(w) T_xi^T, one matrix product
 /// (use a one-row T_x for the profile K(x0, .)).

@@ -6,6 +6,9 @@
 /// clamped-clamped beam and as integrals over the wavenumber on the infinite beam.
 /// Derivation: papers/lqr-decentralization/derivations/locality-law.md, Sections 3-5.
 
+#include <array>
+#include <string>
+
 #include "beamlqr/analytic/decoupled_modes.hpp"
 #include "beamlqr/analytic/modal_riccati_gains.hpp"
 #include "beamlqr/core/damping_model.hpp"
@@ -19,8 +22,15 @@ enum class InitialStates {
                    ///< (X_n = 1 / (m omega_n^2))
 };
 
+/// Every InitialStates in declaration order: the one list its names are built from.
+inline constexpr std::array<InitialStates, 2> kInitialStates = {InitialStates::EqualAmplitude,
+                                                                InitialStates::EqualEnergy};
+
 /// "equal-amplitude" or "equal-energy".
 [[nodiscard]] const char* to_string(InitialStates states) noexcept;
+
+/// Inverse of to_string(InitialStates). @throws std::invalid_argument naming the text.
+[[nodiscard]] InitialStates parse_initial_states(const std::string& text);
 
 /// The normalised problem. The L2 cost (CostWeighting::State) weighs q_n = a, the energy
 /// cost q_n = a omega_n^2 = a k_n^4.

@@ -3,6 +3,9 @@
 /// Modal Riccati gains of the normalised clamped-clamped beam w_tt = -w_xxxx + u: the
 /// paper's gains (eqs. 26-27) and the exact solution of the decoupled 2x2 modal ARE.
 
+#include <array>
+#include <string>
+
 namespace beamlqr::analytic {
 
 /// Which quadratic cost the regulator minimises (normalised beam, unit length, EI = rho A = 1).
@@ -12,8 +15,15 @@ enum class CostWeighting {
           ///< space H_0^2 x L^2 (Curtain & Zwart 2020, Section 2.3)
 };
 
+/// Every CostWeighting in declaration order: the one list its names are built from.
+inline constexpr std::array<CostWeighting, 2> kCostWeightings = {CostWeighting::State,
+                                                                 CostWeighting::Energy};
+
 /// Short name of a CostWeighting: "state" or "energy".
 [[nodiscard]] const char* to_string(CostWeighting cost) noexcept;
+
+/// Inverse of to_string(CostWeighting). @throws std::invalid_argument naming the text.
+[[nodiscard]] CostWeighting parse_cost_weighting(const std::string& text);
 
 /// Stabilizing solution P = [[p11, p12], [p12, p22]] of the ARE of one unit-norm mode,
 ///   q'' = -gamma q + u:  A = [[0, 1], [-gamma, 0]], B = [0; 1],

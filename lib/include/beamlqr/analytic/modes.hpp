@@ -2,14 +2,13 @@
 /// @file
 /// Eigenfunctions of the normalised clamped-clamped beam, evaluated stably for every n.
 
+#include "beamlqr/core/mode_normalization.hpp"
+
 namespace beamlqr::analytic {
 
-/// Which scaling of h_n (both satisfy the same boundary value problem).
-enum class ModeNormalization {
-  UnitL2,  ///< ||h_n||_2 = 1 on [0, 1] (the textbook form of eq. 7 as it stands)
-  Paper    ///< ||h_n||_2^2 = k_n^4 / (1 + k_n^4) (paper Appendix A.2): the state-space
-           ///< eigenfunctions phi_n = (h_n, lambda_n h_n) are then orthonormal
-};
+/// The scaling of h_n: MassNormalized (||h_n||_2 = 1 on [0, 1], the textbook form of eq. 7 as
+/// it stands) or Paper (Appendix A.2); UnitMaximum is the finite element beam's only.
+using beamlqr::ModeNormalization;
 
 /// h and its first three x-derivatives at one point.
 struct ModeDerivatives {
@@ -33,8 +32,9 @@ struct ModeDerivatives {
 /// @endcode
 class ClampedClampedMode {
  public:
-  /// @throws std::invalid_argument if n < 1.
-  explicit ClampedClampedMode(int n, ModeNormalization normalization = ModeNormalization::UnitL2);
+  /// @throws std::invalid_argument if n < 1 or `normalization` is UnitMaximum.
+  explicit ClampedClampedMode(int n,
+                              ModeNormalization normalization = ModeNormalization::MassNormalized);
 
   [[nodiscard]] int index() const noexcept { return index_; }
   [[nodiscard]] double wavenumber() const noexcept { return k_; }

@@ -50,34 +50,38 @@ enum class CareEstimateStatus {
 
 /// Options of solve_care; the defaults suit stiff structural models.
 struct CareOptions {
-  /// Schur is the fastest on the beam models (scripts/bench-care, one core): 12-21 sign
-  /// steps or 15-21 doubling steps on the lightly damped beam cost more than one real Schur
-  /// form of the Hamiltonian, at 50 to 200 elements; all three are equally accurate after
+  /// Schur: one real Schur form of the 2n x 2n Hamiltonian, about 25 (2n)^3 flops. The sign
+  /// function costs about 2 (2n)^3 flops per step and doubling about 20 n^3 per step, so either
+  /// is cheaper only when it converges in a few steps, which lightly damped structural models
+  /// do not allow (scripts/bench-care measures all three); all three are equally accurate after
   /// refinement.
   CareMethod method = CareMethod::Schur;
   /// Symplectic diagonal balancing of the Hamiltonian by powers of two, which finds the
   /// energy coordinates (omega q, q') of a modal model and includes the block scaling
   /// P = c P', c = sqrt(||Q||/||G||) (SLICOT SB02MD, SCAL = 'G'). Exact: no rounding.
-  /// A method other than Schur, or balance = false, that finds no stabilizing solution
-  /// (a breakdown of the iteration, or a spectrum or closed loop not resolved to working
-  /// precision in the unbalanced coordinates: CAREX 2.1 at eps <= 1e-10, 2.6 at 1e9, 4.1)
-  /// hands the problem to the default, balanced Schur (CareResult::fallback_reason).
   bool balance = true;
+  /// When the requested method or balance = false finds no stabilizing solution (a breakdown
+  /// of the iteration, or a spectrum or closed loop not resolved to working precision in the
+  /// unbalanced coordinates: CAREX 2.1 at eps <= 1e-10, 2.6 at 1e9, 4.1), hand the problem to
+  /// the default, balanced Schur: CareResult::method then says Schur and
+  /// CareResult::fallback_reason why. Off: the requested configuration's own verdict (a
+  /// NumericalError or NumericalIssue) is the answer, and CareResult::method is always the
+  /// method requested.
+  bool fallback_to_schur = false;
   int max_iterations = 100;      ///< sign or doubling steps before info = NoConvergence
   int max_refinement_steps = 3;  ///< Newton-Kleinman steps at most
   /// Refine while the relative residual, in the caller's or in the balanced coordinates,
   /// exceeds this; a step that reduces neither is discarded and ends the refinement, a step
-  /// that reduces it less than 4-fold (the round-off floor) is kept and ends it.
+  /// that reduces it less than 4-fold (the round-off floor) is kept and ends it. Each step is
+  /// one Lyapunov solve on the factored closed loop, about 10 n^3 flops.
   /// Refinement in working precision reduces the residual, not necessarily the forward
   /// error: once the correction is at the noise level ||Omega^-1|| eps (||Q|| + 2||A^T P|| +
   /// ||P G P||), a step can raise the forward error up to that level, which
-  /// forward_error_estimate covers (CAREX 2.4 at eps = 1e-4 with doubling: 6e-15 to 3e-12,
-  /// estimate 4e-11), or lower it (2.4 at 1e-10, Schur: 6e-10 to 9e-12).
+  /// forward_error_estimate covers.
   /// The default, four unit roundoffs, is the floor of the residual's own evaluation (each
-  /// of its terms carries a relative rounding error of order eps; on the beam models the
-  /// floor is 1.1-1.3 eps): it makes one Newton step the rule, which matters - a residual of
-  /// 1e-13 can leave small entries of P (and of the gain) with errors of ~100 eps - while a
-  /// second step would change P by one rounding (3.6e-16 relative at 50 elements).
+  /// of its terms carries a relative rounding error of order eps): it makes one Newton step
+  /// the rule, which matters - a larger residual can leave the small entries of P (and of the
+  /// gain) with errors far above eps - while a second step changes P by about one rounding.
   double refinement_target = 4.0 * std::numeric_limits<double>::epsilon();
   /// Fill condition_estimate and forward_error_estimate. The closed loop's stability is
   /// proved whatever this says.
@@ -86,8 +90,8 @@ struct CareOptions {
   /// estimate gives NumericalIssue with P returned (info_detail names both numbers). The
   /// default, 0.1, is where the first-order estimate stops being an estimate (its neglected
   /// second-order term is of the order of its square); an application that needs d correct
-  /// digits sets 10^-d. Ill-conditioned but correctly solved problems sit below it (CAREX 2.3
-  /// to 4.4: estimates 2e-6 to 1.3e-2 at condition numbers 1e10 to 3e16).
+  /// digits sets 10^-d. The ill-conditioned but correctly solved CAREX cases sit below it
+  /// (their estimates: scripts/bench-carex).
   double max_forward_error = 0.1;
 };
 
@@ -133,8 +137,9 @@ struct CareResult {
   /// or defective stable eigenvalues), so the Schur form was reordered instead.
   bool reordered_schur_form = false;
   CareMethod method = CareMethod::Schur;  ///< the method that produced P
-  /// Empty, or the NumericalError message of the requested method or balancing, which found
-  /// no stabilizing solution: P then comes from the balanced Schur method (method = Schur).
+  /// Empty, or (only with CareOptions::fallback_to_schur) the message of the requested method
+  /// or balancing, which found no stabilizing solution: P then comes from the balanced Schur
+  /// method (method = Schur).
   std::string fallback_reason;
   /// Success means proven: P was refined to the round-off floor (the refinement target met,
   /// or a step gaining less than 4-fold, or a stall below sqrt(eps)), the closed loop was
@@ -167,10 +172,11 @@ struct CareResult {
 ///         method among them), naming the problem and the values.
 /// @throws beamlqr::NumericalError when no stabilizing solution exists to working precision,
 ///         the message naming the test that showed it: the Hamiltonian's stable eigenvalue
-///         count, its stable subspace not a graph, or a closed loop with a pole within its
-///         rounding error of the imaginary axis or not provably stable; also when P or the
-///         gain, finite in the balanced equation, overflows in the caller's coordinates. A
-///         diagnostic that cannot be computed never throws (CareResult::estimate_status).
+///         count, a stable eigenvalue within its rounding error bound of the imaginary axis
+///         (Schur method), its stable subspace not a graph, or a closed loop with a pole
+///         within its rounding error of the imaginary axis or not provably stable; also when P
+///         or the gain, finite in the balanced equation, overflows in the caller's coordinates.
+///         A diagnostic that cannot be computed never throws (CareResult::estimate_status).
 [[nodiscard]] CareResult solve_care(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                     const Eigen::Ref<const Eigen::MatrixXd>& B,
                                     const Eigen::Ref<const Eigen::MatrixXd>& Q,

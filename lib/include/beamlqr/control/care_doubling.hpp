@@ -72,8 +72,8 @@ struct EigenDoublingKernels {
 /// a function of lambda/gamma alone; this gamma centres log|lambda/gamma| on the spectrum,
 /// which on a structural model spanning decades of frequency (omega_1 .. omega_max in
 /// energy coordinates) balances the slowest contraction at both ends. One LU of order 2n
-/// (kernels.log_abs_determinant). On the beam models (10-100 elements, both scenarios)
-/// 0.1 gamma or 10 gamma took between 2 steps fewer and 4 more (11-21 steps with this gamma).
+/// (kernels.log_abs_determinant), about 2/3 (2n)^3 flops; the step counts it gives on the beam
+/// models are in the report's solver section (scripts/bench-care).
 /// Returns 0 if H is exactly singular (then no stabilizing solution exists).
 template <class Scalar, class Kernels = EigenDoublingKernels<Scalar>>
 [[nodiscard]] Scalar doubling_parameter(

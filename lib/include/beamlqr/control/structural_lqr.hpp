@@ -94,8 +94,8 @@ struct StructuralLqrResult {
 /// structural_lqr split in two: step 1 (the modal basis of (K, M), a dense symmetric
 /// eigenproblem or SVD, ~9 n^3 flops) once per system, then steps 2-4 for each cost. A solve
 /// still forms the modal weights, the nodal P and gains and the nodal residual, a few dense
-/// products of order n (O(n^3) as well, in BLAS-3; bench_structural_lqr measures a solve
-/// beside the one-shot call), so a sweep over control weights pays for one eigenproblem.
+/// products of order n (about 8 n^3 flops, in BLAS-3), so a sweep over control weights pays
+/// for one eigenproblem.
 /// solve(cost, options) returns what structural_lqr(system, cost, options) returns, bit for bit.
 /// Copies share the basis (immutable); solve is const and may run concurrently.
 class StructuralLqrFactorization {

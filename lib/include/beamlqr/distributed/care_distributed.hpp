@@ -10,72 +10,59 @@
 #include <optional>
 #include <string>
 
+#include "beamlqr/control/care.hpp"
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/distributed/distributed_matrix.hpp"
 #include "beamlqr/distributed/process_grid.hpp"
 
 namespace beamlqr::distributed {
 
-/// Options of solve_care_distributed (the same meaning as in control::CareOptions).
-struct DistributedCareOptions {
-  /// The symplectic diagonal balancing of control::solve_care (powers of two, exact). Dense
-  /// input: computed on the root and broadcast. Distributed input: the same iteration on
-  /// row and column sums reduced over the grid (the matrices are never gathered).
-  bool balance = true;
-  int max_iterations = 100;  ///< sign steps before info = NoConvergence
-  /// Newton-Kleinman steps at most. When >= 1 the first is always taken, whatever the
-  /// residual: its Lyapunov iteration is also the test that P is stabilizing.
-  int max_refinement_steps = 3;
-  /// Refine while the relative residual (caller's or balanced coordinates) exceeds this;
-  /// the acceptance rule of control::solve_care.
-  double refinement_target = 4.0 * std::numeric_limits<double>::epsilon();
-  /// Estimate the condition and the forward error as control::solve_care does: three more
-  /// Lyapunov sign iterations (each about a Newton step's), so off unless asked for.
-  bool estimate_condition = false;
+/// Options of solve_care_distributed: control::CareOptions, with the same meaning, and the
+/// sign function as the default method (the one that distributes its initial P).
+///   method: SignFunction runs on the grid (the scaled sign function of the balanced
+///     Hamiltonian, pdgetrf/pdgetri, the stable subspace by pdgels). Schur and Doubling run
+///     on the root, on the same balanced equation (dense input only), and hand their P0 to
+///     the grid; the refinement, the proof and the estimates are distributed for every method.
+///   balance: dense input: computed on the root and broadcast; distributed input: the same
+///     iteration on row and column sums reduced over the grid (never gathered).
+///   The fallback of control::solve_care to balanced Schur does not exist here: a method that
+///   finds no stabilizing solution is the answer.
+struct DistributedCareOptions : control::CareOptions {
+  DistributedCareOptions() { method = control::CareMethod::SignFunction; }
 };
 
-/// Solution and diagnostics, the same on every process (P and gain: root only). Starts as a
-/// failure.
-struct DistributedCareResult {
-  Eigen::MatrixXd P;     ///< the dense overload: the solution on the root, empty elsewhere
-  Eigen::MatrixXd gain;  ///< the dense overload: F = R^-1 B^T P on the root, empty elsewhere
-  /// The solution on the grid (both overloads), exactly symmetric.
+/// Solution and diagnostics: control::CareResult, the same on every process (P and gain: root
+/// only), and the distributed solve's own. Starts as a failure. Every invariant of
+/// control::CareResult holds: Success means P refined to the round-off floor, the closed
+/// loop proved stable with stability_margin > 0, and the forward-error estimate within
+/// options.max_forward_error. The proof (on the grid): sign(A - G P) = -I to the sign
+/// iteration's convergence error, and the closed loop's distance to instability,
+/// >= 1 / (2 * 3 ||Omega^-1||) (the power method on three Lyapunov sign solves), above its
+/// rounding sqrt(n) eps (||A|| + ||G|| ||P||); closed_loop_poles from the Hessenberg form
+/// (pdgehrd, pdlahqr); pole_error_bound stays NaN.
+struct DistributedCareResult : control::CareResult {
+  /// The solution on the grid (both overloads), exactly symmetric. (P and gain: the dense
+  /// overload's P and F = R^-1 B^T P on the root, empty elsewhere.)
   std::optional<DistributedMatrix> P_distributed;
-  /// ||A^T P + P A - P G P + Q||_F / (||Q||_F + 2||A^T P||_F + ||P G P||_F), the definition
-  /// of control::CareResult, in the caller's coordinates.
-  double relative_residual = std::numeric_limits<double>::quiet_NaN();
-  /// The same for the sign method's P before refinement.
+  /// The relative residual of the method's P before refinement.
   double unrefined_relative_residual = std::numeric_limits<double>::quiet_NaN();
-  /// ||P0 - P0^T||_F / ||P0||_F of the least-squares P0, before symmetrization.
-  double symmetry_defect = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;               ///< sign steps on the Hamiltonian
-  int refinement_steps = 0;         ///< accepted Newton-Kleinman steps
-  int lyapunov_iterations = 0;      ///< sign steps of the Newton steps' Lyapunov equations
-  double sign_seconds = 0.0;        ///< wall time of the Hamiltonian's sign iteration
+  int lyapunov_iterations = 0;      ///< sign steps of the Newton steps' and proof's Lyapunov solves
+  double sign_seconds = 0.0;        ///< wall time of the initial P (the method)
   double refinement_seconds = 0.0;  ///< wall time of the Newton steps and their residuals
-  /// With options.estimate_condition and Success: control::CareResult's estimates, through
-  /// ||Omega^-1||_F of the closed loop at the returned P (the power method of
-  /// control::lyapunov_operator_inverse_norm_estimate on Lyapunov sign solves); NaN
-  /// otherwise, +inf if the Lyapunov operator is singular to working precision.
-  double condition_estimate = std::numeric_limits<double>::quiet_NaN();
-  double forward_error_estimate = std::numeric_limits<double>::quiet_NaN();
-  double estimate_seconds = 0.0;  ///< wall time of the estimates
-  /// Success; NoConvergence: the sign iteration hit max_iterations (P is from the last
-  /// iterate, unrefined); NumericalIssue: the closed loop's sign, from the Newton step's
-  /// Lyapunov iteration, is not -I (P not proved stabilizing) or that iteration did not
-  /// converge (info_detail says which).
-  ComputationInfo info = ComputationInfo::NumericalIssue;
-  std::string info_detail;  ///< empty with Success
+  double estimate_seconds = 0.0;    ///< wall time of the stability proof and the estimates
 
-  /// One line: info, residual, iterations, Newton steps.
+  /// One line: method, info, residual, iterations, Newton and Lyapunov steps, estimates.
   [[nodiscard]] std::string report() const;
 };
 
 /// Stabilizing solution of A^T P + P A - P B R^-1 B^T P + Q = 0 from dense matrices on the
-/// root (ignored elsewhere), computed on `grid`: balancing as control::solve_care, the scaled
-/// sign function of the symmetric W = J H (Byers 1987) with pdgetrf/pdgetri, the stable
-/// subspace by least squares (pdgels), and Newton-Kleinman steps (Kleinman 1968) whose
-/// Lyapunov equations are solved by the sign function (Roberts 1971). Collective.
+/// root (ignored elsewhere), computed on `grid` by control's Riccati driver
+/// (control/detail/riccati_driver.hpp) over the ScaLAPACK backend: balancing as
+/// control::solve_care, the initial P from options.method (by default the scaled sign
+/// function of the symmetric W = J H, Byers 1987, with pdgetrf/pdgetri and the stable subspace
+/// by least squares, pdgels), and Newton-Kleinman steps (Kleinman 1968) whose Lyapunov
+/// equations are solved by the sign function (Roberts 1971), the stability proof and the
+/// estimates. Collective.
 ///
 /// Block size: a grid block larger than 2n, the order of the Hamiltonian (the largest matrix
 /// of the solve), is clamped to 2n - the solve runs on a grid of the same processes with that
@@ -89,8 +76,10 @@ struct DistributedCareResult {
 ///         non-finite entries, Q or R not symmetric, R not positive definite, bad options, a
 ///         workspace beyond ScaLAPACK's int length.
 /// @throws beamlqr::AllocationError on every process when an estimate exceeds the limit.
-/// @throws beamlqr::NumericalError on every process when a sign iterate is singular or the
-///         solution is not finite (no stabilizing solution to working precision).
+/// @throws beamlqr::NumericalError on every process when the method finds no stabilizing
+///         solution (a singular sign iterate, the root's Schur or doubling test), the
+///         solution or its closed loop is not finite, or sign(A - G P) shows an unstable
+///         closed loop.
 [[nodiscard]] DistributedCareResult solve_care_distributed(
     const ProcessGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& A,
     const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& Q,
@@ -101,7 +90,8 @@ struct DistributedCareResult {
 /// (P_distributed; P and gain stay empty). A block larger than 2n is clamped as above: A, G
 /// and Q are copied onto the clamped grid, P back onto theirs.
 /// @throws std::invalid_argument on every process: matrices not n x n or on different grids,
-///         non-finite entries, G or Q not symmetric, bad options.
+///         non-finite entries, G or Q not symmetric, bad options (a method other than
+///         SignFunction among them: only the sign function distributes its initial P).
 /// @throws beamlqr::AllocationError, beamlqr::NumericalError as above.
 [[nodiscard]] DistributedCareResult solve_care_distributed(
     const DistributedMatrix& A, const DistributedMatrix& G, const DistributedMatrix& Q,

@@ -2,6 +2,7 @@
 /// @file
 /// Boundary conditions of the beam, built from a support at each end.
 
+#include <array>
 #include <string>
 
 namespace beamlqr::fem {
@@ -30,6 +31,11 @@ enum class BoundaryCondition {
   ClampedFree,     ///< cantilever, clamped at x = 0
   PinnedPinned     ///< simply supported
 };
+
+/// Every BoundaryCondition in declaration order: the one list its names are built from.
+inline constexpr std::array<BoundaryCondition, 3> kBoundaryConditions = {
+    BoundaryCondition::ClampedClamped, BoundaryCondition::ClampedFree,
+    BoundaryCondition::PinnedPinned};
 
 /// The supports at x = 0 and at x = L.
 struct EndSupports {

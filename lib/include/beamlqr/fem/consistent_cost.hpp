@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <array>
 #include <string>
 
 #include "beamlqr/fem/beam_model.hpp"
@@ -28,6 +29,9 @@ enum class FieldCost {
   L2,     ///< rho A (a w^2 + b w_t^2 + c u^2)
   Energy  ///< a EI w_xx^2 + b rho A w_t^2 + c rho A u^2 (the energy norm of the state)
 };
+
+/// Every FieldCost in declaration order: the one list its names are built from.
+inline constexpr std::array<FieldCost, 2> kFieldCosts = {FieldCost::L2, FieldCost::Energy};
 
 /// "l2" or "energy".
 [[nodiscard]] const char* to_string(FieldCost cost) noexcept;

@@ -4,15 +4,14 @@
 
 #include <Eigen/Core>
 
+#include "beamlqr/core/mode_normalization.hpp"
 #include "beamlqr/fem/beam_model.hpp"
 
 namespace beamlqr::fem {
 
-/// Scaling of each mode shape phi_i.
-enum class ModeNormalization {
-  MassNormalized,  ///< phi_i^T M phi_i = 1 (Phi^T M Phi = I)
-  UnitMaximum      ///< max |w| over the nodes = 1 (deflection DOFs only)
-};
+/// Scaling of each mode shape phi_i: MassNormalized or UnitMaximum (Paper is the analytic
+/// beam's only).
+using beamlqr::ModeNormalization;
 
 struct ModalOptions {
   int modes = -1;  ///< number of lowest modes kept, 1..free DOFs; -1 keeps all
@@ -31,15 +30,17 @@ struct ModalModel {
 /// The pencil is solved as M phi = mu K phi, mu = 1/omega^2, by a Cholesky factor of K and a
 /// dense symmetric eigensolver: the backward error eps mu_max = eps / omega_1^2 is then
 /// relative to the *lowest* modes, which keep full relative accuracy; the M-Cholesky form
-/// would give them eps omega_max^2 / omega_1^2 ~ 2 N_e^4 eps instead (measured at 160
-/// elements: 6.6e-10 against 4.2e-8 for omega_1). The price is paid by the top of the mesh's
+/// would give them eps omega_max^2 / omega_1^2 ~ 2 N_e^4 eps instead (the FEM validation tests
+/// measure both). About 9 n^3 flops (Cholesky, tridiagonal reduction, QR). The price is paid
+/// by the top of the mesh's
 /// spectrum, relative error ~ n eps omega_i^2 / omega_1^2, where the discretisation error is
 /// O(1) anyway. Each shape is renormalised from its computed phi^T M phi and signed so that
 /// its largest |w| is positive - the leftmost one where mirror nodes tie (symmetric and
 /// antisymmetric modes) - (UnitMaximum: divided by that entry, which becomes exactly 1).
 /// Dense O(n^3): fine up to a few thousand DOFs.
 /// @throws std::invalid_argument if a mode has no nodal deflection (one pinned-pinned element).
-/// @throws std::invalid_argument unless options.modes is -1 or in 1..free DOFs.
+/// @throws std::invalid_argument unless options.modes is -1 or in 1..free DOFs, or if
+///         options.normalization is Paper.
 /// @throws beamlqr::AllocationError, before anything is allocated, if
 ///         modal_model_bytes(model.free_dofs(), m) exceeds beamlqr::allocation_limit().
 /// @throws beamlqr::NumericalError if K is not positive definite or the eigensolver fails.

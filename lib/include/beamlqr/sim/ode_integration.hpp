@@ -11,11 +11,11 @@
 namespace beamlqr::sim {
 
 /// The GSL stepper (Galassi et al., GSL Reference Manual, "Ordinary Differential Equations").
-/// Cost on a 196-state lightly damped beam-like loop (omega up to 1e5 rad/s), 0.02 s of
-/// response: rk8pd ~2200 steps in 0.7 s, msbdf ~18000 steps in 6 s, rk4imp ~9000 steps in
-/// minutes (both implicit steppers factor dense Newton systems through GSL's reference
-/// BLAS). For the beam, rk8pd is the practical cross-check; the implicit ones suit small
-/// systems and nonlinear laws.
+/// Cost per step on an n-state loop: rk8pd 13 evaluations of the right-hand side (2 n^2 flops
+/// each for a linear loop), its steps limited by omega_max h; the implicit steppers factor a
+/// dense n x n Newton system (2/3 n^3 flops) through GSL's reference BLAS. For the beam,
+/// rk8pd is the practical cross-check; the implicit ones suit small systems and nonlinear
+/// laws.
 enum class OdeMethod {
   RungeKuttaPrinceDormand8,  ///< rk8pd: explicit, order 8(9); steps limited by omega_max * h
   ImplicitGauss4,            ///< rk4imp: 2-stage Gauss-Legendre, A-stable and free of

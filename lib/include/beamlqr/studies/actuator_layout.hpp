@@ -27,10 +27,12 @@ struct PointForces {
 
 using ActuatorLayout = std::variant<NodalLoads, ControlField, PointForces>;
 
-/// "nodal", "field" or "point".
+/// "nodal", "field" or "point": the layout's name table (core/name_table.hpp), one name per
+/// alternative.
 [[nodiscard]] const char* to_string(const ActuatorLayout& layout) noexcept;
 
-/// Parses "nodal" or "field" (point forces need their positions: PointForces{...}).
+/// Inverse of to_string(ActuatorLayout): "nodal", "field", or "point" with the paper's
+/// positions (other positions: PointForces{...}).
 /// @throws std::invalid_argument naming the text.
 [[nodiscard]] ActuatorLayout parse_actuator_layout(const std::string& text);
 

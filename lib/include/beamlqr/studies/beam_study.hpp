@@ -15,13 +15,13 @@
 #include "beamlqr/fem/boundary_condition.hpp"
 #include "beamlqr/fem/modal_model.hpp"
 #include "beamlqr/studies/actuator_layout.hpp"
-#include "beamlqr/studies/lqr_scenario.hpp"
+#include "beamlqr/studies/lqr_problem.hpp"
 #include "beamlqr/studies/study_cost.hpp"
 
 namespace beamlqr::studies {
 
 /// The set-up of one study; the defaults are the paper's distributed case (Section 3.4.1,
-/// eq. 43); paper_study_options gives Section 3.4.2.
+/// eq. 43); paper_study_options(PointForces{}) gives Section 3.4.2.
 struct BeamStudyOptions {
   fem::BeamParameters parameters;  ///< Table 1, 50 elements
   fem::BoundaryCondition boundary_condition = fem::BoundaryCondition::ClampedClamped;
@@ -34,9 +34,10 @@ struct BeamStudyOptions {
   std::optional<DampingModel> damping;
 };
 
-/// The paper's set-up of `scenario`: nodal loads or point forces at L/3, L/2, 2L/3 with the
-/// paper's modal weights, on the Table 1 beam.
-[[nodiscard]] BeamStudyOptions paper_study_options(LqrScenario scenario);
+/// The paper's set-up with `layout` on the Table 1 beam: its modal weights with the layout's
+/// defaults (ModalWeightCost), NodalLoads{} for Section 3.4.1, PointForces{} (L/3, L/2, 2L/3)
+/// for Section 3.4.2.
+[[nodiscard]] BeamStudyOptions paper_study_options(const ActuatorLayout& layout);
 
 /// Everything the studies read: all modes are kept, so Phi is square and invertible.
 struct BeamStudy {
@@ -59,6 +60,12 @@ struct BeamStudy {
 ///   positive, an actuator position is not strictly inside the beam, or a field cost is asked
 ///   of point forces (int u^2 dx does not exist for them), naming the value.
 [[nodiscard]] BeamStudy make_beam_study(const BeamStudyOptions& options);
+
+/// The problem of make_beam_study(paper_study_options(layout)) on the beam `parameters`
+/// (Table 1 defaults; `elements` sets N_e).
+/// @throws std::invalid_argument as make_beam_study.
+[[nodiscard]] LqrProblem make_lqr_problem(const ActuatorLayout& layout,
+                                          const fem::BeamParameters& parameters);
 
 /// Position of each input in node spacings (x / h), where analysis::GainLocality measures a
 /// gain row from: the node of its free DOF (nodal loads, control field), or x_i / h of a

@@ -12,6 +12,7 @@
 /// (analytic/decoupled_modes.hpp), O(modes) per weight after one eigenproblem per mesh.
 /// Derivation: papers/lqr-decentralization/derivations/locality-law.md.
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -109,6 +110,9 @@ struct LocalityLawPoint {
 
 /// Which decentralized law a threshold is about.
 enum class UniformLawKind { Damping, StiffnessDamping };
+/// Every UniformLawKind in declaration order: the one list its names are built from.
+inline constexpr std::array<UniformLawKind, 2> kUniformLawKinds = {
+    UniformLawKind::Damping, UniformLawKind::StiffnessDamping};
 /// "damping" (u = -d w_t) or "stiffness-damping" (u = -(k w + d w_t)).
 [[nodiscard]] const char* to_string(UniformLawKind law) noexcept;
 

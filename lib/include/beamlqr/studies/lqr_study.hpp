@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -43,8 +44,12 @@ struct BandedLqrController {
 
 using StudyController = std::variant<LqrController, CollocatedController, BandedLqrController>;
 
-/// "lqr", "collocated" or "banded".
+/// "lqr", "collocated" or "banded": the controllers' name table (core/name_table.hpp).
 [[nodiscard]] const char* to_string(const StudyController& controller) noexcept;
+
+/// Inverse of to_string(StudyController), each controller with its default settings.
+/// @throws std::invalid_argument naming the text.
+[[nodiscard]] StudyController parse_study_controller(const std::string& text);
 
 /// Everything a control study is.
 struct LqrStudySpec {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "beamlqr/fem/consistent_cost.hpp"
 #include "beamlqr/fem/modal_model.hpp"
@@ -33,6 +34,9 @@ using StudyCost = std::variant<ModalWeightCost, FieldCostSpec>;
 
 /// "paper", "l2" or "energy".
 [[nodiscard]] const char* to_string(const StudyCost& cost) noexcept;
+
+/// The name table of the costs: "paper" and the field costs' names (fem::kFieldCosts).
+[[nodiscard]] std::vector<std::string> study_cost_names();
 
 /// Parses "paper", "l2" or "energy" with the default weights of each.
 /// @throws std::invalid_argument naming the text.

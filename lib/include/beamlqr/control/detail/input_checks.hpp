@@ -1,19 +1,27 @@
 #pragma once
 /// @file
-/// Private: input checks shared by the control module's entry points.
+/// Detail interface of the control module (not a stable API; shared with the distributed module):
+/// input checks shared by the control module's entry points.
 
 #include <Eigen/Dense>
 #include <limits>
 #include <string>
 
+#include "beamlqr/control/detail/text.hpp"
 #include "beamlqr/core/error.hpp"
-#include "text.hpp"
 
 namespace beamlqr::control::detail {
 
 /// "rows x cols", for messages.
 inline std::string size_text(const Eigen::Ref<const Eigen::MatrixXd>& M) {
   return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
+}
+
+/// The largest max |M - M^T| of a symmetric n x n matrix M with max |M| = scale formed in
+/// floating point (as C^T C or from symmetric data): a few ulps times its order,
+/// 4 (n + 4) eps scale. The one symmetry rule of the Riccati and Lyapunov solvers.
+[[nodiscard]] inline double symmetry_tolerance(Eigen::Index n, double scale) {
+  return 4.0 * static_cast<double>(n + 4) * std::numeric_limits<double>::epsilon() * scale;
 }
 
 /// Throws std::invalid_argument ("function: name is not symmetric (...)") unless M is
@@ -24,10 +32,9 @@ inline void require_symmetric(const std::string& function, const std::string& na
                               const Eigen::Ref<const Eigen::MatrixXd>& M) {
   const double scale = M.cwiseAbs().maxCoeff();
   const double asymmetry = (M - M.transpose()).cwiseAbs().maxCoeff();
-  const double tolerance =
-      4.0 * static_cast<double>(M.rows() + 4) * std::numeric_limits<double>::epsilon() * scale;
-  require(asymmetry <= tolerance, function + ": " + name + " is not symmetric (max |M - M^T| = " +
-                                      to_text(asymmetry) + ", max |M| = " + to_text(scale) + ")");
+  require(asymmetry <= symmetry_tolerance(M.rows(), scale),
+          function + ": " + name + " is not symmetric (max |M - M^T| = " + to_text(asymmetry) +
+              ", max |M| = " + to_text(scale) + ")");
 }
 
 /// Whether the Cholesky factorization `cholesky` of the symmetric n x n matrix M shows M

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Private: short number text for error messages.
+/// Detail interface of the control module (not a stable API; shared with the distributed module):
+/// short number text for error messages.
 
 #include <sstream>
 #include <string>

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Private: symplectic diagonal balancing of the Riccati Hamiltonian.
+/// Detail interface of the control module (not a stable API; shared with the distributed module):
+/// symplectic diagonal balancing of the Riccati Hamiltonian.
 
 #include <Eigen/Dense>
 
