@@ -22,6 +22,11 @@ if(BEAMLQR_SLICOT_LIBRARY)
   target_compile_definitions(bench_care PRIVATE BEAMLQR_HAVE_SLICOT)
 endif()
 
+# kalman_filter (three point sensors and force noise) beside the point-force regulator on the
+# same beam, in one run.
+beamlqr_add_benchmark(bench_kalman SOURCES kalman_benchmark.cpp
+  LIBS beamlqr::control beamlqr::fem beamlqr::studies)
+
 # solve_care's methods on one core and on every core (OpenBLAS threads) up to 1000 elements.
 beamlqr_add_benchmark(bench_care_threads SOURCES care_threads_benchmark.cpp
   LIBS beamlqr::control beamlqr::studies ${CMAKE_DL_LIBS})

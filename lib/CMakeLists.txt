@@ -61,6 +61,7 @@ beamlqr_add_module(fem
           src/fem/assembly.cpp src/fem/beam_model.cpp src/fem/modal_model.cpp src/fem/loads.cpp
           src/fem/modal_state_space.cpp src/fem/convergence.cpp src/fem/consistent_cost.cpp
           src/fem/feedback_kernel.cpp src/fem/stiffness_factor.cpp
+          src/fem/sensors.cpp
   DEPENDS core)
 
 beamlqr_add_module(control
@@ -72,6 +73,8 @@ beamlqr_add_module(control
           src/control/closed_loop_lyapunov.cpp src/control/lqr.cpp
           src/control/riccati_scaling.cpp
           src/control/structural_lqr.cpp
+          src/control/kalman_filter.cpp
+          src/control/lqg.cpp
   DEPENDS core
   PRIVATE_LIBS LAPACK::LAPACK)
 

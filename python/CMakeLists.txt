@@ -10,7 +10,8 @@ set(module_sources
   src/lyapunov_bindings.cpp src/analytic_bindings.cpp src/fem_bindings.cpp src/study_bindings.cpp
   src/damping_bindings.cpp src/locality_law_bindings.cpp src/study_options.cpp
   src/study_setup_bindings.cpp src/lqr_study_bindings.cpp src/locality_study_bindings.cpp
-  src/convergence_bindings.cpp src/fem_validation_bindings.cpp src/name_table_bindings.cpp)
+  src/convergence_bindings.cpp src/fem_validation_bindings.cpp src/name_table_bindings.cpp
+  src/kalman_bindings.cpp)
 pybind11_add_module(beamlqr_python NO_EXTRAS ${module_sources})
 # The import name is `beamlqr`; the target is not, so that it cannot clash with the library's.
 set_target_properties(beamlqr_python PROPERTIES OUTPUT_NAME beamlqr)
@@ -49,7 +50,8 @@ if(TARGET beamlqr_cli)
 endif()
 foreach(test_module test_care test_errors test_scipy_agreement test_analytic test_fem
                     test_studies test_locality_law test_lqr_study test_locality_study
-                    test_convergence_study test_fem_validation test_stub)
+                    test_convergence_study test_fem_validation test_stub
+                    test_kalman)
   add_test(NAME python:${test_module}
            COMMAND ${Python3_EXECUTABLE} -B -m unittest -v ${test_module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)

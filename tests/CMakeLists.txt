@@ -38,6 +38,7 @@ beamlqr_add_test_executable(fem_tests
           fem/convergence_test.cpp fem/consistent_cost_test.cpp
           fem/feedback_kernel_test.cpp fem/stiffness_factor_test.cpp
           fem/damped_feedback_kernel_fem_test.cpp
+          fem/sensors_test.cpp
   LIBS beamlqr::fem beamlqr::analytic beamlqr::control Boost::headers)
 
 beamlqr_add_test_executable(io_tests
@@ -58,6 +59,8 @@ beamlqr_add_test_executable(control_tests
           control/care_scaling_test.cpp
           control/lqr_test.cpp control/modal_kernel_gains_test.cpp
           control/structural_lqr_test.cpp
+          control/kalman_filter_test.cpp
+          control/lqg_test.cpp
   LIBS beamlqr::control beamlqr::studies beamlqr::analytic Boost::headers quadmath
        beamlqr_quad_care_reference)
 
@@ -65,6 +68,7 @@ beamlqr_add_test_executable(control_tests
 if(TARGET beamlqr_carex)
   beamlqr_add_test_executable(carex_tests
     SOURCES control/care_carex_test.cpp control/care_backend_test.cpp
+            control/kalman_filter_carex_test.cpp
     LIBS beamlqr::control beamlqr::studies beamlqr_carex beamlqr_quad_care_reference)
 endif()
 

@@ -6,6 +6,7 @@
 namespace beamlqr::python {
 
 void bind_care(pybind11::module_& module);            // solve_care, lqr, CareResult, residuals
+void bind_kalman(pybind11::module_& module);          // kalman_filter, lqe, lqg, results
 void bind_lyapunov(pybind11::module_& module);        // solve_lyapunov, static_gain_cost
 void bind_analytic(pybind11::module_& module);        // roots, modes, kernels, Green's function
 void bind_fem(pybind11::module_& module);             // BeamParameters, BeamModel, ModalModel

@@ -61,6 +61,7 @@ PYBIND11_MODULE(beamlqr, module) {
       "None.\n\nRaises ValueError if bytes is 0.",
       pybind11::arg("bytes"));
   beamlqr::python::bind_care(module);
+  beamlqr::python::bind_kalman(module);
   beamlqr::python::bind_lyapunov(module);
   beamlqr::python::bind_analytic(module);
   beamlqr::python::bind_fem(module);

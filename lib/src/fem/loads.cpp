@@ -7,6 +7,7 @@
 
 #include "beamlqr/core/error.hpp"
 #include "beamlqr/fem/hermite_element.hpp"
+#include "element_point.hpp"
 
 namespace beamlqr::fem {
 namespace {
@@ -18,30 +19,9 @@ std::string position_text(double x) {
   return text.str();
 }
 
-// The element holding x (the left one of two at an interior node is never chosen: a node
-// x_i belongs to element i, so that xi = 0 there exactly) and its local coordinate.
-struct ElementPoint {
-  int element;
-  double xi;
-};
-
-ElementPoint locate(const BeamModel& model, double x) {
-  const int elements = model.parameters().elements;
-  const double h = model.parameters().element_length();
-  int element = static_cast<int>(std::floor(x / h));
-  element = std::clamp(element, 0, elements - 1);
-  // floor(x / h) can be one off from the node positions' own rounding: correct it.
-  if (element + 1 < elements && x >= model.node_position(element + 1)) ++element;
-  if (element > 0 && x < model.node_position(element)) --element;
-  const double left = model.node_position(element);
-  const double right = model.node_position(element + 1);
-  const double xi = std::clamp((x - left) / (right - left), 0.0, 1.0);
-  return {element, xi};
-}
-
 // Shape-function weights of w(x) on the free DOFs (removed DOFs are dropped).
 void add_deflection_row(const BeamModel& model, double x, Eigen::Ref<Eigen::VectorXd> row) {
-  const ElementPoint point = locate(model, x);
+  const detail::ElementPoint point = detail::locate(model, x);
   const Eigen::Vector4d shape =
       hermite_shape_functions(point.xi, model.parameters().element_length());
   for (int local = 0; local < 4; ++local) {
