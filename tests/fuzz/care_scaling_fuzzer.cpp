@@ -54,6 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   CareOptions options;
   options.method = static_cast<beamlqr::control::CareMethod>((selector / 3) % 3);
   options.balance = (selector & 0x80) == 0;
+  // The contract under test is scale invariance of the verdict: a configuration that is not
+  // the default (no balancing, or another method) may break down at one scale and not at
+  // another, so balanced Schur decides, as the unscaled problem's Success requires.
+  options.fallback_to_schur = true;
   const int t = exponent(data, size, position), s = exponent(data, size, position),
             i = exponent(data, size, position);
   const int q = t + s, r = s + 2 * i - t;
