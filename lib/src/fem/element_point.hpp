@@ -5,10 +5,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include "beamlqr/fem/beam_model.hpp"
 
 namespace beamlqr::fem::detail {
+
+/// A number with 17 significant digits (round-trip exact), for messages.
+inline std::string exact_text(double x) {
+  std::ostringstream text;
+  text.precision(17);
+  text << x;
+  return text.str();
+}
 
 /// An element and the local coordinate xi = (x - x_left) / h in [0, 1] of a point in it.
 struct ElementPoint {

@@ -12,12 +12,7 @@
 namespace beamlqr::fem {
 namespace {
 
-std::string position_text(double x) {
-  std::ostringstream text;
-  text.precision(17);
-  text << x;
-  return text.str();
-}
+using detail::exact_text;
 
 // Shape-function weights of w(x) on the free DOFs (removed DOFs are dropped).
 void add_deflection_row(const BeamModel& model, double x, Eigen::Ref<Eigen::VectorXd> row) {
@@ -33,7 +28,7 @@ void add_deflection_row(const BeamModel& model, double x, Eigen::Ref<Eigen::Vect
 void require_on_beam(const BeamModel& model, double x, const char* function) {
   require(std::isfinite(x) && x >= 0.0 && x <= model.parameters().length,
           std::string(function) + ": position must be in [0, L] = [0, " +
-              position_text(model.parameters().length) + "] m, got " + position_text(x));
+              exact_text(model.parameters().length) + "] m, got " + exact_text(x));
 }
 
 }  // namespace
@@ -52,7 +47,7 @@ Eigen::MatrixXd point_force_matrix(const BeamModel& model, const std::vector<dou
     require_on_beam(model, x, "point_force_matrix");
     const bool held = (x == 0.0 && end_constraints(supports.left).deflection) ||
                       (x == length && end_constraints(supports.right).deflection);
-    require(!held, "point_force_matrix: position " + position_text(x) +
+    require(!held, "point_force_matrix: position " + exact_text(x) +
                        " m is a supported end of the " + to_string(model.boundary_condition()) +
                        " beam (the force would go into the support)");
     add_deflection_row(model, x, loads.col(static_cast<Eigen::Index>(j)));

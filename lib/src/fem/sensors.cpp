@@ -18,22 +18,17 @@
 namespace beamlqr::fem {
 namespace {
 
-std::string number_text(double x) {
-  std::ostringstream text;
-  text.precision(17);
-  text << x;
-  return text.str();
-}
+using detail::exact_text;
 
 void require_on_beam(const BeamModel& model, double x, const std::string& function) {
   require(std::isfinite(x) && x >= 0.0 && x <= model.parameters().length,
-          function + ": position must be in [0, L] = [0, " +
-              number_text(model.parameters().length) + "] m, got " + number_text(x));
+          function + ": position must be in [0, L] = [0, " + exact_text(model.parameters().length) +
+              "] m, got " + exact_text(x));
 }
 
 void require_intensity(double value, const std::string& what) {
   require(std::isfinite(value) && value > 0.0,
-          what + " must be finite and > 0, got " + number_text(value));
+          what + " must be finite and > 0, got " + exact_text(value));
 }
 
 void require_shapes(const BeamModel& model, const ModalModel& modal, const std::string& function) {
@@ -103,12 +98,12 @@ Eigen::MatrixXd point_sensor_matrix(const BeamModel& model, SensorQuantity quant
     const double x = positions_m[i];
     require_on_beam(model, x, function);
     require(!held_at(model, x, !reads_slope),
-            function + ": a " + to_string(quantity) + " sensor at " + number_text(x) +
+            function + ": a " + to_string(quantity) + " sensor at " + exact_text(x) +
                 " m, a supported end of the " + to_string(model.boundary_condition()) +
                 " beam, reads zero identically");
     require(std::find(positions_m.begin(), positions_m.begin() + static_cast<std::ptrdiff_t>(i),
                       x) == positions_m.begin() + static_cast<std::ptrdiff_t>(i),
-            function + ": repeated " + to_string(quantity) + " sensor position " + number_text(x) +
+            function + ": repeated " + to_string(quantity) + " sensor position " + exact_text(x) +
                 " m");
   }
   if (!reads_slope) return deflection_basis_matrix(model, positions_m);
@@ -123,10 +118,10 @@ Eigen::RowVectorXd patch_sensor_row(const BeamModel& model, double start_m, doub
   const std::string function = "patch_sensor_row";
   require_on_beam(model, start_m, function);
   require_on_beam(model, end_m, function);
-  require(start_m < end_m, function + ": a patch needs start < end, got [" + number_text(start_m) +
-                               ", " + number_text(end_m) + "] m");
+  require(start_m < end_m, function + ": a patch needs start < end, got [" + exact_text(start_m) +
+                               ", " + exact_text(end_m) + "] m");
   require(!(held_at(model, start_m, false) && held_at(model, end_m, false)),
-          function + ": a patch from " + number_text(start_m) + " to " + number_text(end_m) +
+          function + ": a patch from " + exact_text(start_m) + " to " + exact_text(end_m) +
               " m spans the " + to_string(model.boundary_condition()) +
               " beam between two clamped ends and reads zero identically");
   // int_{x1}^{x2} w'' dx = w'(x2) - w'(x1) (the Hermite interpolant is C1).
@@ -150,7 +145,7 @@ SensorOutput sensor_output(const BeamModel& model, const ModalModel& modal,
       const PointSensor& other = layout.points[static_cast<std::size_t>(j)];
       require(!(other.quantity == sensor.quantity && other.position_m == sensor.position_m),
               function + ": repeated " + to_string(sensor.quantity) + " sensor at " +
-                  number_text(sensor.position_m) + " m (points " + std::to_string(j) + " and " +
+                  exact_text(sensor.position_m) + " m (points " + std::to_string(j) + " and " +
                   std::to_string(i) + ")");
     }
     const Eigen::MatrixXd row = point_sensor_matrix(model, sensor.quantity, {sensor.position_m});
@@ -163,8 +158,8 @@ SensorOutput sensor_output(const BeamModel& model, const ModalModel& modal,
     for (std::size_t j = 0; j < k; ++j) {
       require(
           !(layout.patches[j].start_m == patch.start_m && layout.patches[j].end_m == patch.end_m),
-          function + ": repeated patch [" + number_text(patch.start_m) + ", " +
-              number_text(patch.end_m) + "] m (patches " + std::to_string(j) + " and " +
+          function + ": repeated patch [" + exact_text(patch.start_m) + ", " +
+              exact_text(patch.end_m) + "] m (patches " + std::to_string(j) + " and " +
               std::to_string(k) + ")");
     }
     const Eigen::Index i = points + static_cast<Eigen::Index>(k);
@@ -229,7 +224,7 @@ ProcessNoise point_disturbances(const BeamModel& model, const ModalModel& modal,
                       function + ": the intensity of disturbance " + std::to_string(i));
     require(std::find(positions_m.begin(), positions_m.begin() + static_cast<std::ptrdiff_t>(i),
                       positions_m[i]) == positions_m.begin() + static_cast<std::ptrdiff_t>(i),
-            function + ": repeated disturbance position " + number_text(positions_m[i]) + " m");
+            function + ": repeated disturbance position " + exact_text(positions_m[i]) + " m");
   }
   ProcessNoise noise;
   noise.G = modal_state_space(modal, point_force_matrix(model, positions_m)).B;
